@@ -29,6 +29,8 @@ add_library(splash_objects OBJECT
   laws.cpp
   distributions.cpp
   sampling.cpp
+  event.cpp
+  moments.cpp
   units.cpp
   model_file.cpp
   model.cpp

@@ -82,6 +82,11 @@ inline double bridge_volume(const EnergeticEstimate& est, double omega) {
   return omega * (pi / 6.0) * est.density_ratio / (0.5 * est.bridges_per_grain);
 }
 
+/// n xi Co / (2 d) of Eq. 31: the energy to break a surface grain's n bonds over the dry threshold's.
+inline double bond_energy_ratio(const EnergeticEstimate& est, double co, double omega) {
+  return est.bonds * std::cbrt(detail::bridge_volume(est, omega)) * co / 2.0;
+}
+
 }  // namespace splash::detail
 
 #endif

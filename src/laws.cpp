@@ -1,5 +1,6 @@
 // Public law functions: validate the arguments, then evaluate the one copy of each formula in kernels.hpp.
 #include <splash/errors.hpp>
+#include <splash/event.hpp>
 #include <splash/laws.hpp>
 
 #include "kernels.hpp"
@@ -63,8 +64,7 @@ double rupture_distance(double volume) {
 double energetic_critical_froude(const EnergeticEstimate& est, double co, double omega) {
   detail::check_cohesion(co);
   detail::check_liquid(omega);
-  const double xi = std::cbrt(detail::bridge_volume(est, omega));
-  return est.fr_c0 * std::sqrt(1.0 + est.bonds * xi * co / 2.0);
+  return est.fr_c0 * std::sqrt(1.0 + detail::bond_energy_ratio(est, co, omega));
 }
 
 double energetic_critical_cohesion(const EnergeticEstimate& est, double omega) {
@@ -72,6 +72,12 @@ double energetic_critical_cohesion(const EnergeticEstimate& est, double omega) {
   if (omega == 0.0) return std::numeric_limits<double>::infinity();
   const double xi = std::cbrt(detail::bridge_volume(est, omega));
   return 2.0 / (est.bonds * xi);
+}
+
+double cohesion_covariate(double co, double omega) {
+  detail::check_cohesion(co);
+  detail::check_liquid(omega);
+  return std::log1p(detail::bond_energy_ratio(EnergeticEstimate{}, co, omega));
 }
 
 }  // namespace splash

@@ -15,6 +15,7 @@
 namespace splash {
 namespace {
 
+using detail::evaluate_ejecta;
 using detail::ModelData;
 
 std::shared_ptr<const Model::Impl> make_impl(ModelData data) {
@@ -92,18 +93,6 @@ void check_range(const Model::Impl& impl, Variable v, double value, std::ptrdiff
 CohesionFactors bed_factors(const Model::Impl& impl, double co, double omega) {
   if (!impl.data.cohesion) return {};
   return detail::cohesion(*impl.data.cohesion, co, omega);
-}
-
-/// Ejecta of one impact once the bed's factors are known (validated inputs).
-EjectaMean evaluate_ejecta(const ModelData& data, const CohesionFactors& factors, double fr_c, double fr, double theta) {
-  const double e = detail::restitution(data.rebound, detail::sin_impact_angle(theta));
-  EjectaMean out;
-  out.fr_c = fr_c;
-  out.n0 = detail::slope_cohesionless(data.ejecta, e) * factors.n0_factor;
-  out.n_ej = detail::linear_ejecta(out.n0, fr, fr_c);
-  out.fr_star = fr * factors.n0_factor;
-  out.regime = factors.cohesive ? Regime::cohesive : Regime::cohesionless;
-  return out;
 }
 
 struct BedLoopResult {
@@ -229,6 +218,9 @@ const CalibratedRange& Model::range() const noexcept { return impl_->data.range;
 const ReboundLaw& Model::rebound_law() const noexcept { return impl_->data.rebound; }
 const EjectaLaw& Model::ejecta_law() const noexcept { return impl_->data.ejecta; }
 std::optional<CohesionLaw> Model::cohesion_law() const { return impl_->data.cohesion; }
+const EventLaws* Model::event_laws() const noexcept {
+  return impl_->data.distributions ? &*impl_->data.distributions : nullptr;
+}
 
 std::optional<double> Model::uncertainty(std::string_view key) const {
   for (const auto& [k, v] : impl_->data.uncertainties) {
@@ -291,7 +283,7 @@ Bed Model::bed(double co, double omega) const {
 }
 
 Bed::Bed(std::shared_ptr<const Model::Impl> model, double co, double omega, CohesionFactors factors, double fr_c)
-    : model_(std::move(model)), co_(co), omega_(omega), factors_(factors), fr_c_(fr_c) {}
+    : model_(std::move(model)), co_(co), omega_(omega), factors_(factors), fr_c_(fr_c), chi_(cohesion_covariate(co, omega)) {}
 
 EjectaMean Bed::ejecta(double fr, double theta) const { return checked_ejecta(*model_, factors_, fr_c_, fr, theta); }
 

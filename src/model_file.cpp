@@ -106,6 +106,67 @@ std::optional<CohesionLaw> read_cohesion(ModelReader& root) {
   return law;
 }
 
+/// A linear predictor: an array [c0, c_ln_Fr, c_sin_theta] or [c0, c_ln_Fr, c_sin_theta, c_cohesion]
+/// of finite numbers (three: no dependence on the bed's cohesion).
+LinearPredictor read_predictor(ModelReader& reader, std::string_view key) {
+  const toml::node& node = reader.require(key);
+  const toml::array* array = node.as_array();
+  if (!array || (array->size() != 3 && array->size() != 4)) {
+    reader.fail(&node, key, "expected an array of three or four numbers [c0, c_ln_Fr, c_sin_theta(, c_cohesion)]");
+  }
+  LinearPredictor p;
+  p.c0 = reader.check_number(*array->get(0), key, any_finite, "finite");
+  p.c_ln_fr = reader.check_number(*array->get(1), key, any_finite, "finite");
+  p.c_sin = reader.check_number(*array->get(2), key, any_finite, "finite");
+  if (array->size() == 4) p.c_cohesion = reader.check_number(*array->get(3), key, any_finite, "finite");
+  return p;
+}
+
+const std::initializer_list<std::string_view> rebound_distribution_keys = {"probability_logit", "e_cv", "angle_deg",
+                                                                               "angle_sd_deg"};
+const std::initializer_list<std::string_view> ejecta_distribution_keys = {
+    "count", "count_shape", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation"};
+
+std::optional<EventLaws> read_distributions(ModelReader& root) {
+  const toml::table* table = root.subtable("distributions", false);
+  if (!table) return std::nullopt;
+  ModelReader reader(root.origin(), *table, "distributions");
+  EventLaws laws;
+  {
+    ModelReader rebound(root.origin(), *reader.subtable("rebound", true), "distributions.rebound");
+    laws.rebound_logit = read_predictor(rebound, "probability_logit");
+    laws.e_cv = rebound.number("e_cv", positive, "> 0");
+    laws.rebound_angle_deg = read_predictor(rebound, "angle_deg");
+    laws.rebound_angle_sd_deg = rebound.number("angle_sd_deg", positive, "> 0");
+    rebound.reject_unknown(rebound_distribution_keys);
+  }
+  {
+    ModelReader ejecta(root.origin(), *reader.subtable("ejecta", true), "distributions.ejecta");
+    const std::string count = ejecta.string("count");
+    if (count == "poisson") {
+      laws.count = CountFamily::poisson;
+    } else if (count == "negative_binomial") {
+      laws.count = CountFamily::negative_binomial;
+      laws.count_shape = ejecta.number("count_shape", positive, "> 0");
+    } else {
+      ejecta.fail(ejecta.find("count"), "count",
+                  "unknown count family \"" + count + "\" (expected poisson or negative_binomial)");
+    }
+    laws.ln_speed = read_predictor(ejecta, "ln_speed");
+    laws.ln_speed_sd = ejecta.number("ln_speed_sd", positive, "> 0");
+    laws.ejection_angle_deg = read_predictor(ejecta, "angle_deg");
+    laws.ejection_angle_sd_deg = ejecta.number("angle_sd_deg", positive, "> 0");
+    laws.speed_angle_correlation =
+        ejecta.number("speed_angle_correlation", [](double r) { return r > -1.0 && r < 1.0; }, "in (-1, 1)");
+    ejecta.reject_unknown(laws.count == CountFamily::poisson
+                              ? std::initializer_list<std::string_view>{"count", "ln_speed", "ln_speed_sd", "angle_deg",
+                                                                        "angle_sd_deg", "speed_angle_correlation"}
+                              : ejecta_distribution_keys);
+  }
+  reader.reject_unknown({"rebound", "ejecta"});
+  return laws;
+}
+
 CalibratedRange read_range(ModelReader& root) {
   ModelReader reader(root.origin(), *root.subtable("range", true), "range");
   CalibratedRange range;
@@ -118,8 +179,24 @@ CalibratedRange read_range(ModelReader& root) {
   return range;
 }
 
+/// One [uncertainty...] entry: a number, or an array of numbers for a predictor (stored as "key[i]").
+void read_uncertainty(ModelReader& keys, const std::string& prefix, std::string_view key,
+                      std::vector<std::pair<std::string, double>>& out) {
+  const toml::node* node = keys.find(key);
+  if (!node) return;
+  const std::string path = prefix + "." + std::string(key);
+  if (const toml::array* array = node->as_array()) {
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      out.emplace_back(path + "[" + std::to_string(i) + "]", keys.check_number(*array->get(i), key, non_negative, ">= 0"));
+    }
+  } else {
+    out.emplace_back(path, keys.check_number(*node, key, non_negative, ">= 0"));
+  }
+}
+
 /// [uncertainty.TABLE] KEY = standard error, for keys that exist in the law tables.
-std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root, bool has_cohesion) {
+std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root, bool has_cohesion,
+                                                               bool has_distributions) {
   std::vector<std::pair<std::string, double>> out;
   const toml::table* table = root.subtable("uncertainty", false);
   if (!table) return out;
@@ -140,14 +217,23 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
       reader.fail(sub, section.name, "uncertainties given for a cohesion law the model does not have");
     }
     ModelReader keys(root.origin(), *sub, "uncertainty." + std::string(section.name));
-    for (auto key : section.keys) {
-      if (const toml::node* node = keys.find(key)) {
-        out.emplace_back(std::string(section.name) + "." + std::string(key), keys.check_number(*node, key, non_negative, ">= 0"));
-      }
-    }
+    for (auto key : section.keys) read_uncertainty(keys, std::string(section.name), key, out);
     keys.reject_unknown(section.keys);
   }
-  reader.reject_unknown({"rebound", "ejecta", "cohesion"});
+  if (const toml::table* sub = reader.subtable("distributions", false)) {
+    if (!has_distributions) reader.fail(sub, "distributions", "uncertainties given for distributions the model does not have");
+    ModelReader dist(root.origin(), *sub, "uncertainty.distributions");
+    const Section parts[] = {{"rebound", rebound_distribution_keys}, {"ejecta", ejecta_distribution_keys}};
+    for (const Section& part : parts) {
+      const toml::table* table = dist.subtable(part.name, false);
+      if (!table) continue;
+      ModelReader keys(root.origin(), *table, "uncertainty.distributions." + std::string(part.name));
+      for (auto key : part.keys) read_uncertainty(keys, "distributions." + std::string(part.name), key, out);
+      keys.reject_unknown(part.keys);
+    }
+    dist.reject_unknown({"rebound", "ejecta"});
+  }
+  reader.reject_unknown({"rebound", "ejecta", "cohesion", "distributions"});
   return out;
 }
 
@@ -177,6 +263,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.rebound = read_rebound(root);
   data.ejecta = read_ejecta(root);
   data.cohesion = read_cohesion(root);
+  data.distributions = read_distributions(root);
   data.range = read_range(root);
   // The mean restitution may not exceed 1 anywhere in the calibrated range; e(theta) = A - B sin(theta)
   // is largest at the lowest angle.
@@ -188,8 +275,9 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
                              " exceeds 1 at the lowest calibrated angle, " +
                              format_number(data.range.theta.lo * 90.0 / half_pi) + " deg");
   }
-  data.uncertainties = read_uncertainties(root, data.cohesion.has_value());
-  root.reject_unknown({"schema", "name", "description", "source", "rebound", "ejecta", "cohesion", "range", "uncertainty"});
+  data.uncertainties = read_uncertainties(root, data.cohesion.has_value(), data.distributions.has_value());
+  root.reject_unknown({"schema", "name", "description", "source", "rebound", "ejecta", "cohesion", "distributions", "range",
+                      "uncertainty"});
   return data;
 }
 

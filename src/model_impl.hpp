@@ -5,6 +5,8 @@
 
 #include <splash/model.hpp>
 
+#include "kernels.hpp"
+
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -27,11 +29,25 @@ struct ModelData {
   ReboundLaw rebound;
   EjectaLaw ejecta;
   std::optional<CohesionLaw> cohesion;
+  std::optional<EventLaws> distributions;  ///< the [distributions] section: what sampling needs
   std::vector<std::pair<std::string, double>> uncertainties;  ///< key path -> standard error
 };
 
 /// Parses and validates model text (TOML, schema splash-model/1). Throws ModelFileError.
 ModelData parse_model(std::string_view text, const std::string& origin);
+
+/// Ejecta of one impact once the bed's factors are known (validated inputs, no range policy).
+inline EjectaMean evaluate_ejecta(const ModelData& data, const CohesionFactors& factors, double fr_c, double fr,
+                                  double theta) {
+  const double e = restitution(data.rebound, sin_impact_angle(theta));
+  EjectaMean out;
+  out.fr_c = fr_c;
+  out.n0 = slope_cohesionless(data.ejecta, e) * factors.n0_factor;
+  out.n_ej = linear_ejecta(out.n0, fr, fr_c);
+  out.fr_star = fr * factors.n0_factor;
+  out.regime = factors.cohesive ? Regime::cohesive : Regime::cohesionless;
+  return out;
+}
 
 /// Which calibrated-range warnings a model has already printed (one per variable).
 struct RangeWarnings {

@@ -1,6 +1,7 @@
 #include <splash/sampling.hpp>
 
 #include "distribution_checks.hpp"
+#include "draws.hpp"
 
 #include <cmath>
 
@@ -35,6 +36,10 @@ struct Ziggurat {
 };
 
 const Ziggurat ziggurat;
+
+}  // namespace
+
+namespace detail {
 
 double standard_normal(Generator& g) {
   for (;;) {
@@ -100,7 +105,22 @@ double poisson(double mu, Generator& g) {
   }
 }
 
-}  // namespace
+double truncated_normal(double mu, double sigma, double lo, double hi, Generator& g) {
+  // Draws of the parent normal, kept when inside [lo, hi]: cheap when the truncation keeps much of the
+  // mass (a restitution coefficient in [0, 1], an angle in [0, 180]). After eight misses the mass is
+  // small, and the inverse cdf of a uniform draw takes over (exact at any mass, ten times the cost).
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const double x = mu + sigma * standard_normal(g);
+    if (x >= lo && x <= hi) return x;
+  }
+  return quantile(TruncatedNormal{mu, sigma, lo, hi}, g.uniform());
+}
+
+}  // namespace detail
+
+using detail::poisson;
+using detail::standard_gamma;
+using detail::standard_normal;
 
 Generator::Generator(std::uint64_t seed) noexcept {
   for (auto& word : s_) word = splitmix64(seed);
@@ -129,14 +149,7 @@ double sample(const Normal& d, Generator& g) {
 
 double sample(const TruncatedNormal& d, Generator& g) {
   detail::check(d);
-  // Draws of the parent normal, kept when inside [lo, hi]: cheap when the truncation keeps much of the
-  // mass (a restitution coefficient in [0, 1], an angle in [0, 180]). After eight misses the mass is
-  // small, and the inverse cdf of a uniform draw takes over (exact at any mass, ten times the cost).
-  for (int attempt = 0; attempt < 8; ++attempt) {
-    const double x = d.mu + d.sigma * standard_normal(g);
-    if (x >= d.lo && x <= d.hi) return x;
-  }
-  return quantile(d, g.uniform());
+  return detail::truncated_normal(d.mu, d.sigma, d.lo, d.hi, g);
 }
 
 double sample(const LogNormal& d, Generator& g) {

@@ -3,6 +3,7 @@
 #include "campaign/runner.hpp"
 #include "fit/cohesive_fit.hpp"
 #include "fit/dry_fit.hpp"
+#include "fit/event_fit.hpp"
 #include "fit/least_squares.hpp"
 #include "fit/model_writer.hpp"
 
@@ -17,6 +18,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace {
 
@@ -185,6 +187,33 @@ void print_common_rows(const fit::Estimate& A, const fit::Estimate& B, const fit
   print_row("alpha", alpha, 0.61);
 }
 
+/// The distributions of the splash event, or nothing (with the reason printed) for too few records.
+std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::ImpactRecord>& records, const fit::Estimate& A,
+                                               const fit::Estimate& B, const fit::Estimate& A_z, const fit::Estimate& B_z) {
+  try {
+    fit::EventFit f = fit::fit_events(records, splash::ReboundLaw{A.value, B.value, A_z.value, B_z.value});
+    const splash::EventLaws& l = f.laws;
+    std::printf("distributions (%zu ejecta):\n", f.ejecta);
+    std::printf("  rebound logit [%.3f, %.3f, %.3f], e_cv %.3f +- %.3f, rebound angle [%.1f, %.1f, %.1f] sd %.1f deg\n",
+                l.rebound_logit.c0, l.rebound_logit.c_ln_fr, l.rebound_logit.c_sin, l.e_cv, f.e_cv_se,
+                l.rebound_angle_deg.c0, l.rebound_angle_deg.c_ln_fr, l.rebound_angle_deg.c_sin, l.rebound_angle_sd_deg);
+    std::printf("  counts %s (AIC Poisson %.1f, negative binomial %.1f, Poisson at the point mean %.1f)\n",
+                l.count == splash::CountFamily::poisson ? "Poisson" : "negative binomial", f.aic_poisson,
+                f.aic_negative_binomial, f.aic_poisson_point_mean);
+    std::printf("  ln speed [%.3f, %.3f, %.3f] sd %.3f, ejection angle [%.1f, %.1f, %.1f] sd %.1f deg, rho %.3f +- %.3f\n",
+                l.ln_speed.c0, l.ln_speed.c_ln_fr, l.ln_speed.c_sin, l.ln_speed_sd, l.ejection_angle_deg.c0,
+                l.ejection_angle_deg.c_ln_fr, l.ejection_angle_deg.c_sin, l.ejection_angle_sd_deg, l.speed_angle_correlation,
+                f.correlation_se);
+    for (const auto& g : f.goodness) {
+      std::printf("  KS %-15s %.4f over %zu (5 %% critical %.4f)\n", g.quantity.c_str(), g.ks_distance, g.n, g.ks_critical);
+    }
+    return f;
+  } catch (const fit::FitError& e) {
+    std::printf("distributions not fitted: %s\n", e.what());
+    return std::nullopt;
+  }
+}
+
 int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spec,
                    const std::vector<campaign::ImpactRecord>& records, const std::string& output, int bootstrap,
                    const std::string& report_dir) {
@@ -197,7 +226,8 @@ int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spe
   const std::vector<PackingFit> packings = fit_each_packing(spec, records);
   add_packing_spread(f, packings);
   const std::string name = std::filesystem::path(output).stem().string();
-  write_model(fit::dry_model_toml(name, f, spec, today()), output);
+  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z);
+  write_model(fit::dry_model_toml(name, f, events ? &*events : nullptr, spec, today()), output);
   std::printf("%zu impacts, %zu rebounds, %d bootstrap refits; wrote %s\n", f.impacts, f.rebounds, f.bootstrap_samples,
               output.c_str());
   print_common_rows(f.A, f.B, f.A_z, f.B_z, "Fr_c", f.fr_c, f.alpha);
@@ -253,7 +283,8 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
     std::printf("%s held at its bound 0 (the free fit preferred %.4g)\n", held.c_str(), preferred);
   }
   const std::string name = std::filesystem::path(output).stem().string();
-  write_model(fit::moist_model_toml(name, f, specs, today()), output);
+  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z);
+  write_model(fit::moist_model_toml(name, f, events ? &*events : nullptr, specs, today()), output);
   std::printf("wrote %s\n", output.c_str());
   if (!report_dir.empty()) {
     std::filesystem::create_directories(report_dir);

@@ -8,6 +8,8 @@ add_library(splash_fit STATIC
   dry_fit.cpp
   broken_power_law.cpp
   family_fit.cpp
+  maximum_likelihood.cpp
+  event_fit.cpp
   cohesive_fit.cpp
   model_writer.cpp)
 target_link_libraries(splash_fit PUBLIC splash_campaign Eigen3::Eigen PRIVATE PkgConfig::GSL)

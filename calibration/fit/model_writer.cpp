@@ -30,14 +30,59 @@ std::string quoted(const std::string& s) {
 struct Laws {
   Estimate A, B, A_z, B_z, fr_c0, alpha;
   const CohesiveFit* cohesion = nullptr;  ///< absent for a dry model
+  const EventFit* events = nullptr;       ///< absent when the distributions were not fitted
   std::size_t impacts = 0, rebounds = 0;
   int bootstrap_samples = 0;
   std::string description;
 };
 
-std::string join(const std::vector<campaign::CampaignSpec>& specs, const std::function<std::string(const campaign::CampaignSpec&)>& f) {
+/// A predictor's coefficients (or their errors), with the cohesion term when it was fitted.
+std::string coefficients(const std::array<double, 4>& a, bool cohesion) {
+  return "[" + num(a[0]) + ", " + num(a[1]) + ", " + num(a[2]) + (cohesion ? ", " + num(a[3]) : std::string()) + "]";
+}
+std::string coefficients(const splash::LinearPredictor& p, bool cohesion) {
+  return coefficients(std::array<double, 4>{p.c0, p.c_ln_fr, p.c_sin, p.c_cohesion}, cohesion);
+}
+
+/// [distributions], with the goodness of fit as comments.
+std::string distributions_toml(const EventFit& f) {
+  const splash::EventLaws& l = f.laws;
+  std::ostringstream o;
+  o << "# Distributions (docs/distributions.md) fitted by maximum likelihood to " << f.impacts << " impacts, " << f.rebounds
+    << " rebounds and " << f.ejecta << " ejecta;\n# predictors are [c0, c_ln_Fr, c_sin_theta" << (f.cohesion_fitted ? ", c_cohesion" : "") << "]. Kolmogorov-Smirnov distances of "
+    << "the probability transforms (5 % critical value):";
+  for (const auto& g : f.goodness) o << "\n#   " << g.quantity << " " << num(g.ks_distance) << " (" << num(g.ks_critical) << ")";
+  o << "\n# Counts, AIC: Poisson " << num(f.aic_poisson) << ", negative binomial "
+    << (std::isfinite(f.aic_negative_binomial) ? num(f.aic_negative_binomial) : std::string("- (its shape runs to infinity)"))
+    << "; Poisson without the energy conditioning " << num(f.aic_poisson_point_mean) << "\n"
+    << "[distributions.rebound]\n"
+    << "probability_logit = " << coefficients(l.rebound_logit, f.cohesion_fitted) << "\ne_cv = " << num(l.e_cv) << "\nangle_deg = "
+    << coefficients(l.rebound_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.rebound_angle_sd_deg) << "\n\n"
+    << "[distributions.ejecta]\n"
+    << "count = " << (l.count == splash::CountFamily::poisson ? "\"poisson\"" : "\"negative_binomial\"\ncount_shape = " + num(l.count_shape))
+    << "\nln_speed = " << coefficients(l.ln_speed, f.cohesion_fitted) << "\nln_speed_sd = " << num(l.ln_speed_sd) << "\nangle_deg = "
+    << coefficients(l.ejection_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.ejection_angle_sd_deg)
+    << "\nspeed_angle_correlation = " << num(l.speed_angle_correlation) << "\n\n";
+  return o.str();
+}
+
+std::string distributions_uncertainty_toml(const EventFit& f) {
+  std::ostringstream o;
+  o << "\n[uncertainty.distributions.rebound]\n"
+    << "probability_logit = " << coefficients(f.rebound_logit_se, f.cohesion_fitted) << "\ne_cv = " << num(f.e_cv_se) << "\nangle_deg = "
+    << coefficients(f.rebound_angle_se, f.cohesion_fitted) << "\nangle_sd_deg = " << num(f.rebound_angle_sd_se) << "\n\n"
+    << "[uncertainty.distributions.ejecta]\n";
+  if (f.laws.count == splash::CountFamily::negative_binomial) o << "count_shape = " << num(f.count_shape_se) << "\n";
+  o << "ln_speed = " << coefficients(f.ln_speed_se, f.cohesion_fitted) << "\nln_speed_sd = " << num(f.ln_speed_sd_se) << "\nangle_deg = "
+    << coefficients(f.ejection_angle_se, f.cohesion_fitted) << "\nangle_sd_deg = " << num(f.ejection_angle_sd_se)
+    << "\nspeed_angle_correlation = " << num(f.correlation_se) << "\n";
+  return o.str();
+}
+
+std::string join(const std::vector<campaign::CampaignSpec>& specs, const std::function<std::string(const campaign::CampaignSpec&)>& f,
+                 const char* separator = ", ") {
   std::string out;
-  for (const auto& s : specs) out += (out.empty() ? "" : ", ") + f(s);
+  for (const auto& s : specs) out += (out.empty() ? "" : separator) + f(s);
   return out;
 }
 
@@ -71,7 +116,7 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
   const auto& p = first.packing;
   std::ostringstream o;
   o << "# Written by splash-calibrate fit from the results of " << (specs.size() > 1 ? "campaigns " : "campaign ") << names
-    << ". Refit with\n# splash-calibrate fit " << join(specs, [](const auto& s) { return s.output; }) << " -o models/" << name
+    << ". Refit with\n# splash-calibrate fit " << join(specs, [](const auto& s) { return s.output; }, " ") << " -o models/" << name
     << ".toml\n"
     << "schema = \"splash-model/1\"\n"
     << "name = " << quoted(name) << "\n"
@@ -107,6 +152,7 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
     }
     o << "\n";
   }
+  if (f.events) o << distributions_toml(*f.events);
   o << "[range]    # the campaigns' impacts and beds\n"
     << "Fr = [" << num(fr_lo) << ", " << num(fr_hi) << "]\n"
     << "theta_deg = [" << num(th_lo) << ", " << num(th_hi) << "]\n"
@@ -126,22 +172,23 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
       o << "delta_Frc = " << num(c->delta_frc.uncertainty()) << "\ndelta_N0 = " << num(c->delta_n0.uncertainty()) << "\n";
     }
   }
+  if (f.events) o << distributions_uncertainty_toml(*f.events);
   return o.str();
 }
 
 }  // namespace
 
-std::string dry_model_toml(const std::string& name, const DryFit& f, const campaign::CampaignSpec& spec,
-                           const std::string& date) {
-  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c, f.alpha, nullptr, f.impacts, f.rebounds, f.bootstrap_samples,
+std::string dry_model_toml(const std::string& name, const DryFit& f, const EventFit* events,
+                           const campaign::CampaignSpec& spec, const std::string& date) {
+  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c, f.alpha, nullptr, events, f.impacts, f.rebounds, f.bootstrap_samples,
             "This project's 2D DEM, dry bed: Eqs. 8-11 fitted to " + std::to_string(f.impacts) + " impacts (" +
                 std::to_string(f.rebounds) + " rebounds) of campaign " + spec.name};
   return model_toml(name, laws, {spec}, date);
 }
 
-std::string moist_model_toml(const std::string& name, const CohesiveFit& f,
+std::string moist_model_toml(const std::string& name, const CohesiveFit& f, const EventFit* events,
                              const std::vector<campaign::CampaignSpec>& specs, const std::string& date) {
-  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c0, f.alpha, &f, f.impacts, f.rebounds, f.bootstrap_samples,
+  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c0, f.alpha, &f, events, f.impacts, f.rebounds, f.bootstrap_samples,
             "This project's 2D DEM, wet beds: Eqs. 8-11 and the combined cohesion law of Eqs. 22-24 fitted to " +
                 std::to_string(f.impacts) + " impacts (" + std::to_string(f.rebounds) + " rebounds) of campaigns " +
                 join(specs, [](const auto& s) { return s.name; })};

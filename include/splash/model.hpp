@@ -8,8 +8,10 @@
 #define SPLASH_MODEL_HPP
 
 #include <splash/errors.hpp>
+#include <splash/event.hpp>
 #include <splash/export.hpp>
 #include <splash/laws.hpp>
+#include <splash/sampling.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -105,7 +107,11 @@ class SPLASH_API Model {
   /// The cohesion law, or nullopt for a model calibrated on dry beds only (its ejecta law then ignores
   /// Co and Omega, under the range policy).
   std::optional<CohesionLaw> cohesion_law() const;
-  /// Standard error of a parameter by its key path in the file (e.g. "ejecta.alpha"), if the file gives one.
+  /// The distributions of a splash event (the file's [distributions]), or null for a model that gives
+  /// means only: such a model cannot sample (Bed::sample and Bed::moments throw Error).
+  const EventLaws* event_laws() const noexcept;
+  /// Standard error of a parameter by its key path in the file (e.g. "ejecta.alpha", or
+  /// "distributions.rebound.angle_deg[1]" for one coefficient of a predictor), if the file gives one.
   std::optional<double> uncertainty(std::string_view key) const;
 
   /// Rebound means at angle theta (radians, (0, pi/2]).
@@ -147,6 +153,23 @@ class SPLASH_API Bed {
   /// throws Error naming its index, and the contents of n_ej are then unspecified.
   void ejecta(std::size_t n, const double* fr, const double* theta, double* n_ej) const;
 
+  /// One splash event of an impact (Fr >= 0, theta in (0, pi/2] rad) drawn with `g` (event.hpp gives
+  /// the families and the energy bound). Inputs are checked as by ejecta(); throws Error when the model
+  /// has no [distributions]. Reproducible: the same generator state gives the same event on every
+  /// platform. Thread-safe with one generator per thread.
+  SplashEvent sample(double fr, double theta, Generator& g) const;
+  /// n events into `out` (resized; its previous contents are dropped), drawn in order with `g`, so the
+  /// same as n scalar calls. Every element is checked first; on a bad one this throws Error naming its
+  /// index and draws nothing.
+  void sample(std::size_t n, const double* fr, const double* theta, Generator& g, EventBatch& out) const;
+  /// Means and variances of the event of one impact (EventMoments), from the families' closed forms
+  /// and Boost.Math quadrature. Same checks and errors as sample().
+  EventMoments moments(double fr, double theta) const;
+  /// The same averaged over impacts at angle theta whose Froude numbers follow `fr` (rebound moments
+  /// weighted by the rebound probability, ejecta moments by the ejecta count: per rebound and per
+  /// ejected grain, as for one impact). Throws Error for a truncated normal reaching below Fr = 0.
+  EventMoments moments(const ImpactSpeeds& fr, double theta) const;
+
  private:
   friend class Model;
   Bed(std::shared_ptr<const Model::Impl> model, double co, double omega, CohesionFactors factors, double fr_c);
@@ -155,6 +178,7 @@ class SPLASH_API Bed {
   double omega_;
   CohesionFactors factors_;
   double fr_c_;
+  double chi_;  ///< cohesion_covariate(co, omega), for the distributions
 };
 
 }  // namespace splash

@@ -143,7 +143,7 @@ TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
   const fit::DryFit f = fit::fit_dry(synthetic(Truth{}, 3), 20);
   campaign::CampaignSpec spec = campaign::parse_campaign(
       "schema = \"splash-campaign/1\"\nname = \"synthetic\"\n[impacts]\nFr = [5, 80]\ntheta_deg = [10, 90]\n", "synthetic.toml");
-  const std::string text = fit::dry_model_toml("dem2d-test", f, spec, "2026-12-13");
+  const std::string text = fit::dry_model_toml("dem2d-test", f, nullptr, spec, "2026-12-13");
   const splash::Model m = splash::Model::from_toml(text, "dem2d-test.toml");
   EXPECT_EQ(m.name(), "dem2d-test");
   EXPECT_EQ(m.source().kind, "calibration");

@@ -1,0 +1,290 @@
+#include "event_fit.hpp"
+
+#include "impact_fits.hpp"  // sin_deg
+#include "least_squares.hpp"
+#include "maximum_likelihood.hpp"
+
+#include <splash/laws.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+
+namespace fit {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double inv_sqrt2 = 0.70710678118654752440;
+
+/// Phi(b) - Phi(a) from whichever tail keeps its digits.
+double normal_mass(double a, double b) {
+  return a > 0.0 ? 0.5 * (std::erfc(a * inv_sqrt2) - std::erfc(b * inv_sqrt2))
+                 : 0.5 * (std::erfc(-b * inv_sqrt2) - std::erfc(-a * inv_sqrt2));
+}
+
+/// ln pdf of normal(mu, sigma) truncated to [lo, hi] at x.
+double log_truncated_pdf(double x, double mu, double sigma, double lo, double hi) {
+  const double z = (x - mu) / sigma;
+  return -0.5 * z * z - std::log(sigma) - 0.91893853320467274178 - std::log(normal_mass((lo - mu) / sigma, (hi - mu) / sigma));
+}
+
+double truncated_cdf(double x, double mu, double sigma, double lo, double hi) {
+  const double a = (lo - mu) / sigma;
+  return normal_mass(a, (x - mu) / sigma) / normal_mass(a, (hi - mu) / sigma);
+}
+
+/// The regressors of a linear predictor: [1, ln Fr, sin theta] and, when the records include cohesive
+/// beds, the bed's cohesion covariate.
+struct Regressors {
+  bool cohesive = false;
+  Eigen::Index size() const { return cohesive ? 4 : 3; }
+  Eigen::RowVectorXd operator()(const campaign::ImpactRecord& r) const {
+    Eigen::RowVectorXd x(size());
+    x[0] = 1.0;
+    x[1] = std::log(r.fr);
+    x[2] = sin_deg(r.theta_deg);
+    if (cohesive) x[3] = splash::cohesion_covariate(r.co, r.omega);
+    return x;
+  }
+};
+
+splash::LinearPredictor predictor(const Eigen::VectorXd& b, const Regressors& x) {
+  return {b[0], b[1], b[2], x.cohesive ? b[3] : 0.0};
+}
+
+std::array<double, 4> errors(const Eigen::VectorXd& se, const Regressors& x) {
+  return {se[0], se[1], se[2], x.cohesive ? se[3] : 0.0};
+}
+
+GoodnessOfFit ks(const std::string& quantity, std::vector<double> u) {
+  std::sort(u.begin(), u.end());
+  double d = 0.0;
+  const double n = static_cast<double>(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    d = std::max({d, std::abs((i + 1) / n - u[i]), std::abs(u[i] - i / n)});
+  }
+  return {quantity, u.size(), d, 1.36 / std::sqrt(n)};
+}
+
+/// A truncated-normal regression y ~ N(X b, sigma) on [lo, hi]: parameters b then ln sigma, started
+/// from least squares.
+LikelihoodFit truncated_regression(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double lo, double hi) {
+  const Eigen::VectorXd b0 = x.colPivHouseholderQr().solve(y);
+  const double s0 = std::sqrt((y - x * b0).squaredNorm() / static_cast<double>(y.size()));
+  Eigen::VectorXd start(b0.size() + 1), step(b0.size() + 1);
+  start << b0, std::log(s0);
+  step.setConstant(0.1 * s0);
+  step[step.size() - 1] = 0.1;
+  const Eigen::Index k = b0.size();
+  return maximise_likelihood(
+      [&](const Eigen::VectorXd& p) {
+        const double sigma = std::exp(p[k]);
+        const Eigen::VectorXd mu = x * p.head(k);
+        double nll = 0.0;
+        for (Eigen::Index i = 0; i < y.size(); ++i) nll -= log_truncated_pdf(y[i], mu[i], sigma, lo, hi);
+        return nll;
+      },
+      start, step);
+}
+
+/// The logistic regression of rebound on the covariates, by iteratively reweighted least squares.
+void fit_rebound_probability(const std::vector<campaign::ImpactRecord>& records, const Regressors& regressors,
+                             EventFit& out) {
+  const Eigen::Index k = regressors.size();
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(k);
+  Eigen::MatrixXd information(k, k);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    information.setZero();
+    Eigen::VectorXd score = Eigen::VectorXd::Zero(k);
+    for (const auto& r : records) {
+      const Eigen::VectorXd x = regressors(r).transpose();
+      const double p = 1.0 / (1.0 + std::exp(-x.dot(b)));
+      score += ((r.outcome.rebound ? 1.0 : 0.0) - p) * x;
+      information += p * (1.0 - p) * x * x.transpose();
+    }
+    const Eigen::VectorXd delta = information.ldlt().solve(score);
+    b += delta;
+    if (delta.cwiseAbs().maxCoeff() < 1e-10) break;
+  }
+  out.laws.rebound_logit = predictor(b, regressors);
+  out.rebound_logit_se = errors(information.inverse().diagonal().cwiseSqrt(), regressors);
+}
+
+void fit_restitution_spread(const std::vector<const campaign::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
+                            EventFit& out) {
+  auto mean_e = [&](const campaign::ImpactRecord* r) {
+    return std::fmin(1.0, std::fmax(1e-6, splash::restitution_mean(law, r->theta_deg * pi / 180.0)));
+  };
+  const LikelihoodFit f = maximise_likelihood(
+      [&](const Eigen::VectorXd& p) {
+        const double cv = std::exp(p[0]);
+        double nll = 0.0;
+        for (const auto* r : rebounds) nll -= log_truncated_pdf(r->outcome.e, mean_e(r), cv * mean_e(r), 0.0, 1.0);
+        return nll;
+      },
+      Eigen::VectorXd::Constant(1, std::log(0.3)), Eigen::VectorXd::Constant(1, 0.1));
+  out.laws.e_cv = std::exp(f.value[0]);
+  out.e_cv_se = out.laws.e_cv * f.standard_error[0];
+  std::vector<double> u;
+  for (const auto* r : rebounds) u.push_back(truncated_cdf(r->outcome.e, mean_e(r), out.laws.e_cv * mean_e(r), 0.0, 1.0));
+  out.goodness.push_back(ks("e", std::move(u)));
+}
+
+void fit_rebound_angle(const std::vector<const campaign::ImpactRecord*>& rebounds, const Regressors& regressors,
+                       EventFit& out) {
+  const Eigen::Index k = regressors.size();
+  Eigen::MatrixXd x(rebounds.size(), k);
+  Eigen::VectorXd y(rebounds.size());
+  for (std::size_t i = 0; i < rebounds.size(); ++i) {
+    x.row(i) = regressors(*rebounds[i]);
+    y[i] = rebounds[i]->outcome.rebound_angle_deg;
+  }
+  const LikelihoodFit f = truncated_regression(x, y, 0.0, 180.0);
+  out.laws.rebound_angle_deg = predictor(f.value, regressors);
+  out.rebound_angle_se = errors(f.standard_error, regressors);
+  out.laws.rebound_angle_sd_deg = std::exp(f.value[k]);
+  out.rebound_angle_sd_se = out.laws.rebound_angle_sd_deg * f.standard_error[k];
+  const Eigen::VectorXd mu = x * f.value.head(k);
+  std::vector<double> u;
+  for (Eigen::Index i = 0; i < y.size(); ++i) u.push_back(truncated_cdf(y[i], mu[i], out.laws.rebound_angle_sd_deg, 0.0, 180.0));
+  out.goodness.push_back(ks("rebound_angle", std::move(u)));
+}
+
+/// ln(speed) by least squares, then the angle given the standardised ln(speed).
+void fit_ejecta_velocities(const std::vector<campaign::ImpactRecord>& records, const Regressors& regressors,
+                           EventFit& out) {
+  const Eigen::Index k = regressors.size();
+  Eigen::Index n = 0;
+  for (const auto& r : records) n += static_cast<Eigen::Index>(r.outcome.ejecta.size());
+  Eigen::MatrixXd x(n, k);
+  Eigen::VectorXd y(n), angle(n);
+  Eigen::Index i = 0;
+  for (const auto& r : records) {
+    const Eigen::RowVectorXd row = regressors(r);
+    for (const auto& ej : r.outcome.ejecta) {
+      x.row(i) = row;
+      y[i] = std::log(ej.speed);
+      angle[i++] = ej.angle_deg;
+    }
+  }
+  const Eigen::VectorXd b = x.colPivHouseholderQr().solve(y);
+  const Eigen::VectorXd residual = y - x * b;
+  const double sigma = std::sqrt(residual.squaredNorm() / static_cast<double>(n));
+  const Eigen::MatrixXd covariance =
+      (x.transpose() * x).inverse() * (residual.squaredNorm() / static_cast<double>(n - k));
+  out.laws.ln_speed = predictor(b, regressors);
+  out.ln_speed_se = errors(covariance.diagonal().cwiseSqrt(), regressors);
+  out.laws.ln_speed_sd = sigma;
+  out.ln_speed_sd_se = sigma / std::sqrt(2.0 * static_cast<double>(n));
+  const Eigen::VectorXd z = residual / sigma;
+  std::vector<double> u;
+  for (Eigen::Index j = 0; j < n; ++j) u.push_back(0.5 * std::erfc(-z[j] * inv_sqrt2));
+  out.goodness.push_back(ks("ln_speed", std::move(u)));
+
+  // angle ~ N(X b + gamma z, tau) on (0, 180): gamma = rho s, tau = s sqrt(1 - rho^2).
+  Eigen::MatrixXd xa(n, k + 1);
+  xa << x, z;
+  const LikelihoodFit f = truncated_regression(xa, angle, 0.0, 180.0);
+  const double gamma = f.value[k], tau = std::exp(f.value[k + 1]);
+  const double s = std::hypot(gamma, tau), rho = gamma / s;
+  out.laws.ejection_angle_deg = predictor(f.value, regressors);
+  out.ejection_angle_se = errors(f.standard_error, regressors);
+  out.laws.ejection_angle_sd_deg = s;
+  out.laws.speed_angle_correlation = rho;
+  // The delta method from (gamma, ln tau) to s and rho.
+  Eigen::Matrix2d c = f.covariance.bottomRightCorner(2, 2);
+  const Eigen::Vector2d ds{gamma / s, tau * tau / s}, drho{tau * tau / (s * s * s), -gamma * tau * tau / (s * s * s)};
+  out.ejection_angle_sd_se = std::sqrt(ds.dot(c * ds));
+  out.correlation_se = std::sqrt(drho.dot(c * drho));
+  const Eigen::VectorXd mu = xa * f.value.head(k + 1);
+  std::vector<double> ua;
+  for (Eigen::Index j = 0; j < n; ++j) ua.push_back(truncated_cdf(angle[j], mu[j], tau, 0.0, 180.0));
+  out.goodness.push_back(ks("ejection_angle", std::move(ua)));
+}
+
+/// Poisson and negative binomial counts around each impact's mean.
+void fit_counts(const std::vector<campaign::ImpactRecord>& records, EventFit& out) {
+  using Point = std::tuple<double, double, double, double>;
+  struct Sums {
+    double n = 0.0, count = 0.0, left = 0.0;
+  };
+  std::map<Point, Sums> points;
+  auto point_of = [](const campaign::ImpactRecord& r) { return Point{r.co, r.omega, r.theta_deg, r.fr}; };
+  auto left_of = [](const campaign::ImpactRecord& r) { return r.outcome.rebound ? 1.0 - r.outcome.e * r.outcome.e : 1.0; };
+  for (const auto& r : records) {
+    Sums& s = points[point_of(r)];
+    s.n += 1.0;
+    s.count += static_cast<double>(r.outcome.ejecta.size());
+    s.left += left_of(r);
+  }
+  std::vector<double> y, lambda, lambda_point;
+  for (const auto& r : records) {
+    const Sums& s = points[point_of(r)];
+    if (s.count == 0.0) continue;  // a point below its threshold: no information on the spread
+    y.push_back(static_cast<double>(r.outcome.ejecta.size()));
+    lambda.push_back(std::fmax(1e-9, s.count / s.n * left_of(r) / (s.left / s.n)));
+    lambda_point.push_back(s.count / s.n);
+  }
+  auto poisson_ll = [&](const std::vector<double>& mean) {
+    double ll = 0.0;
+    for (std::size_t i = 0; i < y.size(); ++i) ll += y[i] * std::log(mean[i]) - mean[i] - std::lgamma(y[i] + 1.0);
+    return ll;
+  };
+  out.aic_poisson = -2.0 * poisson_ll(lambda);
+  out.aic_poisson_point_mean = -2.0 * poisson_ll(lambda_point);
+  const NegativeLogLikelihood nb = [&](const Eigen::VectorXd& p) {
+    const double k = std::exp(p[0]);
+    double ll = 0.0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      ll += std::lgamma(y[i] + k) - std::lgamma(k) - std::lgamma(y[i] + 1.0) + k * std::log(k / (k + lambda[i])) +
+            y[i] * std::log(lambda[i] / (k + lambda[i]));
+    }
+    return -ll;
+  };
+  out.aic_negative_binomial = std::numeric_limits<double>::infinity();
+  out.laws.count = splash::CountFamily::poisson;
+  try {
+    const LikelihoodFit f = maximise_likelihood(nb, Eigen::VectorXd::Constant(1, std::log(10.0)), Eigen::VectorXd::Constant(1, 0.5));
+    if (f.value[0] < std::log(1e4)) {  // a larger shape is Poisson to the data's precision
+      out.aic_negative_binomial = 2.0 - 2.0 * f.log_likelihood;
+      if (out.aic_negative_binomial < out.aic_poisson) {
+        out.laws.count = splash::CountFamily::negative_binomial;
+        out.laws.count_shape = std::exp(f.value[0]);
+        out.count_shape_se = out.laws.count_shape * f.standard_error[0];
+      }
+    }
+  } catch (const FitError&) {
+    // The shape ran off to infinity (the counts are not over-dispersed): Poisson.
+  }
+}
+
+}  // namespace
+
+EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound) {
+  EventFit out;
+  std::vector<const campaign::ImpactRecord*> rebounds;
+  Regressors regressors;
+  for (const auto& r : records) {
+    if (r.fr <= 0.0) throw FitError("an impact with Fr = " + std::to_string(r.fr) + " cannot be fitted (ln Fr)");
+    out.ejecta += r.outcome.ejecta.size();
+    if (r.outcome.rebound) rebounds.push_back(&r);
+    regressors.cohesive = regressors.cohesive || splash::cohesion_covariate(r.co, r.omega) > 0.0;
+  }
+  out.cohesion_fitted = regressors.cohesive;
+  out.impacts = records.size();
+  out.rebounds = rebounds.size();
+  if (out.rebounds < 30 || out.ejecta < 30) {
+    throw FitError("distributions need at least 30 rebounds and 30 ejecta (have " + std::to_string(out.rebounds) +
+                   " and " + std::to_string(out.ejecta) + ")");
+  }
+  fit_rebound_probability(records, regressors, out);
+  fit_restitution_spread(rebounds, rebound, out);
+  fit_rebound_angle(rebounds, regressors, out);
+  fit_counts(records, out);
+  fit_ejecta_velocities(records, regressors, out);
+  return out;
+}
+
+}  // namespace fit

@@ -1,0 +1,60 @@
+// The distributions of a splash event (include/splash/event.hpp) fitted to a campaign's per-impact and
+// per-ejectum records by maximum likelihood: what `splash-calibrate fit` writes into a model's
+// [distributions]. Each fit is the family the runtime samples, with the means of the model's own
+// Eq. 8 (restitution) and Eq. 10 (ejecta count) where the runtime takes them from the laws:
+//   rebound probability   logistic regression on [1, ln Fr, sin theta] (and the cohesion covariate
+//                         chi of event.hpp when the records include cohesive beds: so below);
+//   e                     normal of mean Eq. 8 and sd e_cv times it, truncated to [0, 1];
+//   rebound angle         normal regression truncated to (0, 180) deg;
+//   ejecta count          Poisson or negative binomial (chosen by AIC) with each impact's mean
+//                         N_point (1 - e^2) / mean of (1 - e^2) at its point: Eq. 11 event by event;
+//   ln(ejection speed)    normal regression (least squares is its maximum likelihood);
+//   ejection angle        normal regression on [1, ln Fr, sin theta, z] truncated to (0, 180) deg, z the
+//                         ejectum's standardised ln(speed): the speed-angle correlation.
+// Goodness of fit: the Kolmogorov-Smirnov distance of the probability transforms F(x_i | impact_i)
+// from the uniform, per quantity, and the counts' AIC with and without the energy conditioning.
+#ifndef FIT_EVENT_FIT_HPP
+#define FIT_EVENT_FIT_HPP
+
+#include "campaign/results.hpp"
+
+#include <splash/event.hpp>
+#include <splash/laws.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fit {
+
+/// How well one fitted family describes its records.
+struct GoodnessOfFit {
+  std::string quantity;  ///< "e", "rebound_angle", "ln_speed", "ejection_angle"
+  std::size_t n = 0;
+  double ks_distance = 0.0;   ///< sup |empirical cdf - uniform| of the probability transforms
+  double ks_critical = 0.0;   ///< its 5 % critical value, 1.36 / sqrt(n)
+};
+
+struct EventFit {
+  splash::EventLaws laws;
+  /// Whether the predictors have their cohesion term (the records include cohesive beds).
+  bool cohesion_fitted = false;
+  /// Standard errors (inverse Hessian of -ln L; least squares for ln(speed)).
+  std::array<double, 4> rebound_logit_se{}, rebound_angle_se{}, ln_speed_se{}, ejection_angle_se{};
+  double e_cv_se = 0.0, rebound_angle_sd_se = 0.0, count_shape_se = 0.0, ln_speed_sd_se = 0.0;
+  double ejection_angle_sd_se = 0.0, correlation_se = 0.0;
+  /// AIC of the counts (their point means are common to all three and left out).
+  double aic_poisson = 0.0;             ///< Poisson, mean following the energy left (Eq. 11 per event)
+  double aic_negative_binomial = 0.0;   ///< the same, negative binomial (+infinity if its shape runs off)
+  double aic_poisson_point_mean = 0.0;  ///< Poisson with the point's mean for every impact
+  std::vector<GoodnessOfFit> goodness;
+  std::size_t impacts = 0, rebounds = 0, ejecta = 0;
+};
+
+/// Fits the families to `records` with `rebound` the model's Eq. 8-9 law. Impacts are grouped into
+/// points by (Co, Omega, theta, Fr). Throws FitError with too few rebounds or ejecta (30 each).
+EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound);
+
+}  // namespace fit
+
+#endif

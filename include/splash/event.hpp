@@ -1,0 +1,136 @@
+// Splash events: what one impact does, drawn from a model's [distributions] (docs/distributions.md).
+//
+// A Lagrangian saltation code needs, at every impact, whether the grain rebounds, its rebound
+// velocity, and the velocities of the grains it ejects. A model's means (laws.hpp) fix the centres of
+// these distributions; its [distributions] section fixes their shapes:
+//   - rebound: a Bernoulli draw with logit P a linear predictor (below) of ln Fr, sin(theta) and the
+//     bed's cohesion;
+//   - rebound speed ratio e = |v_out| / |v_in|: normal with the mean of Eq. 8 and sd e_cv times that
+//     mean, truncated to [0, 1] (a rebound never gains energy);
+//   - rebound angle: normal with a linear predictor for its mean (degrees), truncated to (0, 180)
+//     degrees (above 90: thrown back against the impact's direction);
+//   - ejecta count: Poisson or negative binomial; its mean over events is N_ej of Eqs. 10-11 and
+//     22-23, and event by event it follows the energy the rebound left in the bed, N_ej (1 - e^2) /
+//     E[1 - e^2] (Eq. 11 applied to each impact; no rebound leaves all of it);
+//   - each ejectum: ln(speed) normal with a linear predictor for its mean; its angle normal with its
+//     own, correlated with ln(speed) by rho, truncated to (0, 180) degrees.
+// Velocities are dimensionless, in units of sqrt(g d); x points along the impact's horizontal motion,
+// z upwards. Every grain has the impactor's mass.
+//
+// Energy bound: an event never carries more kinetic energy than the impact brought,
+// e^2 Fr^2 + sum of ejecta |v|^2 <= Fr^2. The rebound draws first; an ejectum whose speed would exceed
+// the energy left is drawn again (up to 16 times), and if none fits the event ejects no more grains.
+// Where the bound binds the ejecta count falls below its law; docs/distributions.md gives how often.
+#ifndef SPLASH_EVENT_HPP
+#define SPLASH_EVENT_HPP
+
+#include <splash/distributions.hpp>
+#include <splash/export.hpp>
+
+#include <cstdint>
+#include <variant>
+#include <vector>
+
+namespace splash {
+
+/// value = c0 + c_ln_fr ln(Fr) + c_sin sin(theta) + c_cohesion chi: how a distribution's centre moves
+/// with the impact and the bed, chi = cohesion_covariate(Co, Omega).
+struct LinearPredictor {
+  double c0 = 0.0;
+  double c_ln_fr = 0.0;
+  double c_sin = 0.0;
+  double c_cohesion = 0.0;
+};
+
+/// chi = ln(1 + n xi Co / (2 d)), the bed's covariate in the predictors: Eq. 31's energy to break the
+/// n = 2 liquid bonds of a surface grain over the dry threshold's (xi, the rupture distance, from
+/// Omega by Eqs. 5 and 7 with rho_p / rho_l = 2.5 and 4 bridges per grain; EnergeticEstimate's
+/// defaults). 0 on a dry bed (Co = 0 or Omega = 0). Throws Error for Co < 0 or Omega outside [0, 1).
+SPLASH_API double cohesion_covariate(double co, double omega);
+
+/// The count family of the ejecta number.
+enum class CountFamily : std::int32_t {
+  poisson = 0,           ///< variance = mean
+  negative_binomial = 1  ///< variance = mean + mean^2 / shape (over-dispersed)
+};
+
+/// The [distributions] section of a model file (docs/model-format.md): the shapes around the means.
+struct EventLaws {
+  LinearPredictor rebound_logit;         ///< logit of the rebound probability
+  double e_cv = 0.3;                     ///< sd of e over its mean (Eq. 8), > 0
+  LinearPredictor rebound_angle_deg;     ///< centre of the rebound angle, degrees
+  double rebound_angle_sd_deg = 30.0;    ///< its sd before truncation, degrees, > 0
+  CountFamily count = CountFamily::poisson;
+  double count_shape = 0.0;              ///< negative binomial shape k, > 0 (unused for Poisson)
+  LinearPredictor ln_speed;              ///< centre of ln(ejection speed / sqrt(g d))
+  double ln_speed_sd = 0.5;              ///< sd of ln(speed), > 0
+  LinearPredictor ejection_angle_deg;    ///< centre of the ejection angle, degrees
+  double ejection_angle_sd_deg = 30.0;   ///< its sd before truncation, degrees, > 0
+  double speed_angle_correlation = 0.0;  ///< correlation of ln(speed) and angle, in (-1, 1)
+};
+
+/// A velocity in the impact's vertical plane, in units of sqrt(g d).
+struct Velocity {
+  double x = 0.0;  ///< along the impact's horizontal motion
+  double z = 0.0;  ///< upwards
+};
+
+/// One splash event.
+struct SplashEvent {
+  bool rebound = false;
+  double e = 0.0;                ///< |v_out| / |v_in| of the rebound, 0 without one
+  Velocity rebound_velocity;     ///< zero without a rebound
+  std::vector<Velocity> ejecta;  ///< one velocity per ejected grain
+  /// The energy bound changed this event: an ejectum was drawn again, or the ejecta stopped short.
+  bool energy_limited = false;
+};
+
+/// Many events in flat arrays (what a batched host call fills): event i's ejecta are
+/// ejecta_vx/vz[ejecta_begin[i] .. ejecta_begin[i + 1]).
+struct EventBatch {
+  std::vector<std::uint8_t> rebound;
+  std::vector<double> rebound_vx;
+  std::vector<double> rebound_vz;
+  std::vector<std::int64_t> ejecta_begin;  ///< n + 1 offsets, the first 0
+  std::vector<double> ejecta_vx;
+  std::vector<double> ejecta_vz;
+  std::size_t energy_limited_events = 0;  ///< how many events the energy bound changed
+  std::size_t size() const noexcept { return rebound.size(); }
+  std::size_t ejecta_count(std::size_t i) const noexcept {
+    return static_cast<std::size_t>(ejecta_begin[i + 1] - ejecta_begin[i]);
+  }
+};
+
+/// Mean and variance of one quantity.
+struct Moment {
+  double mean = 0.0;
+  double variance = 0.0;
+};
+
+/// Moments of the splash of one impact, of the families above without the energy bound (which moves
+/// them by less than the sampling error wherever the bound rarely binds; docs/distributions.md).
+/// Rebound quantities are conditional on a rebound; ejecta quantities are per ejected grain.
+struct EventMoments {
+  double rebound_probability = 0.0;
+  Moment e;                  ///< |v_out| / |v_in|
+  Moment rebound_angle;      ///< radians
+  Moment rebound_vx;         ///< sqrt(g d)
+  Moment rebound_vz;
+  Moment ejecta_count;
+  Moment ejection_speed;     ///< sqrt(g d)
+  Moment ejection_angle;     ///< radians
+  Moment ejection_vx;
+  Moment ejection_vz;
+  double ejecta_vz_flux = 0.0;  ///< E[sum of ejecta v_z] = E[N] E[v_z]: upward momentum of the ejecta, m sqrt(g d)
+  double energy_ratio = 0.0;    ///< E[kinetic energy out] / kinetic energy in
+  Velocity momentum_in;         ///< the impactor's momentum, m sqrt(g d): (Fr cos theta, -Fr sin theta)
+  Velocity momentum_out;        ///< E[momentum of the rebound and the ejecta]; the difference went into the bed
+};
+
+/// A distribution of impact Froude numbers, as continuum codes assume (a truncated normal must have
+/// lo >= 0): Bed::moments averages the event over it.
+using ImpactSpeeds = std::variant<LogNormal, TruncatedNormal, Exponential>;
+
+}  // namespace splash
+
+#endif

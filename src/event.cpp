@@ -1,0 +1,122 @@
+// The splash-event sampler (Bed::sample): the families of event.hpp drawn with the library's
+// generator. One template draws an event into either a SplashEvent or an EventBatch, so the scalar and
+// the batched call give the same draws.
+#include <splash/model.hpp>
+
+#include "draws.hpp"
+#include "event_laws.hpp"
+#include "kernels.hpp"
+#include "model_impl.hpp"
+#include "validate.hpp"
+
+#include <cmath>
+
+namespace splash {
+namespace {
+
+/// How many times an ejectum's speed is drawn again when it would exceed the energy left.
+constexpr int energy_redraws = 16;
+
+struct EventSink {
+  SplashEvent& event;
+  void rebound(double e, double vx, double vz) {
+    event.rebound = true;
+    event.e = e;
+    event.rebound_velocity = {vx, vz};
+  }
+  void ejectum(double vx, double vz) { event.ejecta.push_back({vx, vz}); }
+  void energy_limited() { event.energy_limited = true; }
+};
+
+struct BatchSink {
+  EventBatch& batch;
+  std::size_t i;
+  void rebound(double, double vx, double vz) {
+    batch.rebound[i] = 1;
+    batch.rebound_vx[i] = vx;
+    batch.rebound_vz[i] = vz;
+  }
+  void ejectum(double vx, double vz) {
+    batch.ejecta_vx.push_back(vx);
+    batch.ejecta_vz.push_back(vz);
+  }
+  void energy_limited() { ++batch.energy_limited_events; }
+};
+
+/// One event of an impact with validated (fr, theta) and mean ejecta count n_mean on a bed of cohesion
+/// covariate chi, into `sink`.
+template <typename Sink>
+void draw_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
+                Sink& sink) {
+  if (fr == 0.0) return;  // a grain at rest has not hit the bed
+  const EventLaws& laws = *model.distributions;
+  const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
+  double energy = fr * fr;  // kinetic energy in units of m g d / 2
+  double energy_left = 1.0;  // the fraction of it left in the bed
+  if (g.uniform() < c.rebound_probability) {
+    const double e = c.e_sd > 0.0 ? detail::truncated_normal(c.e_mean, c.e_sd, 0.0, 1.0, g) : c.e_mean;
+    const double angle =
+        detail::truncated_normal(c.rebound_angle, c.rebound_angle_sd, 0.0, detail::pi, g);
+    const double speed = e * fr;
+    sink.rebound(e, speed * std::cos(angle), speed * std::sin(angle));
+    energy -= speed * speed;
+    energy_left = 1.0 - e * e;
+  }
+  // Eq. 11 event by event: the ejecta follow the energy the rebound left in the bed.
+  const double n_event = c.energy_left_mean > 0.0 ? n_mean * energy_left / c.energy_left_mean : n_mean;
+  const double n = laws.count == CountFamily::poisson
+                       ? detail::poisson(n_event, g)
+                       : (n_event > 0.0 ? detail::poisson(detail::standard_gamma(laws.count_shape, g) *
+                                                              (n_event / laws.count_shape), g)
+                                        : 0.0);
+  const double rho = laws.speed_angle_correlation;
+  const double angle_sd_given_speed = c.ejection_angle_sd * std::sqrt(1.0 - rho * rho);
+  bool limited = false;
+  for (double k = 0.0; k < n; k += 1.0) {
+    double z = 0.0, speed = 0.0;
+    bool fits = false;
+    for (int attempt = 0; attempt < energy_redraws && !fits; ++attempt) {
+      limited = limited || attempt > 0;
+      z = detail::standard_normal(g);
+      speed = std::exp(c.ln_speed + laws.ln_speed_sd * z);
+      fits = speed * speed <= energy;
+    }
+    if (!fits) break;  // the energy left cannot launch another grain
+    const double angle = detail::truncated_normal(c.ejection_angle + rho * c.ejection_angle_sd * z,
+                                                  angle_sd_given_speed, 0.0, detail::pi, g);
+    sink.ejectum(speed * std::cos(angle), speed * std::sin(angle));
+    energy -= speed * speed;
+  }
+  if (limited) sink.energy_limited();
+}
+
+}  // namespace
+
+SplashEvent Bed::sample(double fr, double theta, Generator& g) const {
+  detail::require_distributions(*model_);
+  const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
+  SplashEvent event;
+  EventSink sink{event};
+  draw_event(model_->data, chi_, fr, theta, n_mean, g, sink);
+  return event;
+}
+
+void Bed::sample(std::size_t n, const double* fr, const double* theta, Generator& g, EventBatch& out) const {
+  detail::require_distributions(*model_);
+  std::vector<double> n_mean(n);
+  ejecta(n, fr, theta, n_mean.data());  // checks every input before anything is drawn
+  out.rebound.assign(n, 0);
+  out.rebound_vx.assign(n, 0.0);
+  out.rebound_vz.assign(n, 0.0);
+  out.ejecta_begin.assign(n + 1, 0);
+  out.ejecta_vx.clear();
+  out.ejecta_vz.clear();
+  out.energy_limited_events = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    BatchSink sink{out, i};
+    draw_event(model_->data, chi_, fr[i], theta[i], n_mean[i], g, sink);
+    out.ejecta_begin[i + 1] = static_cast<std::int64_t>(out.ejecta_vx.size());
+  }
+}
+
+}  // namespace splash

@@ -1,0 +1,85 @@
+// Where a model's [distributions] put their centres for one impact: shared by the sampler (event.cpp)
+// and the moments (moments.cpp), so that both describe the same families.
+#ifndef SPLASH_SRC_EVENT_LAWS_HPP
+#define SPLASH_SRC_EVENT_LAWS_HPP
+
+#include "kernels.hpp"
+#include "model_impl.hpp"
+#include "validate.hpp"
+
+#include <cmath>
+
+namespace splash::detail {
+
+constexpr double pi = 2.0 * half_pi;
+constexpr double radians_per_degree = half_pi / 90.0;
+
+/// The families' parameters at one impact (angles in radians).
+struct ImpactCentres {
+  double rebound_probability;
+  double e_mean;  ///< the parent normal's centre, Eq. 8 (clipped to [0, 1] where a fit extrapolates)
+  double e_sd;
+  /// E[1 - e^2] over the event, the no-rebound events counting 1 (the impactor's energy all left in
+  /// the bed): the count's mean is N_ej (1 - e^2) / energy_left_mean, so that its mean stays N_ej.
+  double energy_left_mean;
+  double rebound_angle;
+  double rebound_angle_sd;
+  double ln_speed;
+  double ejection_angle;
+  double ejection_angle_sd;
+};
+
+/// E[X] and E[X^2] of a normal(mu, sigma) truncated to [lo, hi] (closed forms; sigma > 0, lo < hi).
+struct TruncatedMoments {
+  double m1, m2;
+};
+inline TruncatedMoments truncated_normal_moments(double mu, double sigma, double lo, double hi) {
+  constexpr double inv_sqrt_2pi = 0.39894228040143267794, inv_sqrt2 = 0.70710678118654752440;
+  const double a = (lo - mu) / sigma, b = (hi - mu) / sigma;
+  const double pa = inv_sqrt_2pi * std::exp(-0.5 * a * a), pb = inv_sqrt_2pi * std::exp(-0.5 * b * b);
+  // Phi(b) - Phi(a) from whichever tail keeps its digits.
+  const double mass = a > 0.0 ? 0.5 * (std::erfc(a * inv_sqrt2) - std::erfc(b * inv_sqrt2))
+                              : 0.5 * (std::erfc(-b * inv_sqrt2) - std::erfc(-a * inv_sqrt2));
+  const double shift = (pa - pb) / mass;
+  const double mean = mu + sigma * shift;
+  const double var = sigma * sigma * (1.0 + (a * pa - b * pb) / mass - shift * shift);
+  return {mean, var + mean * mean};
+}
+
+inline double predict(const LinearPredictor& p, double ln_fr, double sin_theta, double chi) {
+  return p.c0 + p.c_ln_fr * ln_fr + p.c_sin * sin_theta + p.c_cohesion * chi;
+}
+
+/// For a model with distributions and an impact with Fr > 0 and theta in (0, pi/2] on a bed of
+/// cohesion covariate chi (cohesion_covariate).
+inline ImpactCentres impact_centres(const ModelData& model, double fr, double theta, double chi) {
+  const EventLaws& laws = *model.distributions;
+  const double ln_fr = std::log(fr);
+  const double s = sin_impact_angle(theta);
+  const double e = std::fmin(1.0, std::fmax(0.0, restitution(model.rebound, s)));
+  ImpactCentres c;
+  c.rebound_probability = 1.0 / (1.0 + std::exp(-predict(laws.rebound_logit, ln_fr, s, chi)));
+  c.e_mean = e;
+  c.e_sd = laws.e_cv * e;
+  const double e2 = c.e_sd > 0.0 ? truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0).m2 : e * e;
+  c.energy_left_mean = c.rebound_probability * (1.0 - e2) + (1.0 - c.rebound_probability);
+  c.rebound_angle = predict(laws.rebound_angle_deg, ln_fr, s, chi) * radians_per_degree;
+  c.rebound_angle_sd = laws.rebound_angle_sd_deg * radians_per_degree;
+  c.ln_speed = predict(laws.ln_speed, ln_fr, s, chi);
+  c.ejection_angle = predict(laws.ejection_angle_deg, ln_fr, s, chi) * radians_per_degree;
+  c.ejection_angle_sd = laws.ejection_angle_sd_deg * radians_per_degree;
+  return c;
+}
+
+/// Throws Error for a model that gives means only.
+inline void require_distributions(const Model::Impl& impl) {
+  if (!impl.data.distributions) {
+    throw Error("model '" + impl.data.name +
+                "' gives means only (no [distributions] section), so it cannot sample or give moments; models "
+                "with distributions: see `splash models`");
+  }
+}
+
+}  // namespace splash::detail
+
+#endif

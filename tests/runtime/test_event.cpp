@@ -1,0 +1,342 @@
+// Splash events (include/splash/event.hpp): the sampler and the moments describe the same families.
+// Every shipped model with distributions is checked the same way: over 1e5 events with a fixed seed,
+// each sample mean lies within 5 standard errors of Bed::moments (standard errors from the moments'
+// own variances), so do the variances (standard errors from the sample's fourth moment), and no event
+// carries more energy than its impact brought. The moments are those of the families before the energy
+// bound, so they are compared where the bound changed fewer than 0.1 % of the events (the event says
+// when it did; docs/distributions.md gives how often per model).
+#include <splash/model.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr double deg = 3.14159265358979323846 / 180.0;
+
+/// A model with every feature of [distributions] switched on (negative binomial, a correlation).
+const char* const test_model = R"(schema = "splash-model/1"
+name = "event-test"
+[source]
+kind = "calibration"
+citation = "test"
+[rebound]
+A = 0.8
+B = 0.5
+A_z = 0.35
+B_z = 0.15
+[ejecta]
+Fr_c0 = 12.0
+alpha = 0.6
+[distributions.rebound]
+probability_logit = [-4.0, 2.5, -1.5]
+e_cv = 0.3
+angle_deg = [20.0, 2.0, 40.0]
+angle_sd_deg = 30.0
+[distributions.ejecta]
+count = "negative_binomial"
+count_shape = 6.0
+ln_speed = [0.8, 0.15, -0.2]
+ln_speed_sd = 0.5
+angle_deg = [60.0, 3.0, 15.0]
+angle_sd_deg = 30.0
+speed_angle_correlation = -0.4
+[range]
+Fr = [5.0, 120.0]
+theta_deg = [5.0, 90.0]
+Co = [0.0, 0.0]
+Omega = [0.0, 0.0]
+)";
+
+splash::Model test_event_model() { return splash::Model::from_toml(test_model, "event-test.toml"); }
+
+std::vector<splash::Model> models_with_distributions() {
+  std::vector<splash::Model> out{test_event_model()};
+  for (const auto& name : splash::Model::builtin_names()) {
+    splash::Model m = splash::Model::builtin(name);
+    if (m.event_laws()) out.push_back(m.with_range_policy(splash::RangePolicy::extrapolate));
+  }
+  return out;
+}
+
+/// Running sums of one quantity (about a reference value near the mean, so the variance keeps its digits).
+struct Tally {
+  double n = 0.0, sum = 0.0;
+  std::vector<double> values;
+  void add(double x) {
+    n += 1.0;
+    sum += x;
+    values.push_back(x);
+  }
+  double mean() const { return sum / n; }
+  /// Sample variance and the standard error of it, sqrt((m4 - m2^2) / n).
+  std::pair<double, double> variance() const {
+    const double m = mean();
+    double m2 = 0.0, m4 = 0.0;
+    for (double x : values) {
+      const double d2 = (x - m) * (x - m);
+      m2 += d2;
+      m4 += d2 * d2;
+    }
+    m2 /= n;
+    m4 /= n;
+    return {m2, std::sqrt((m4 - m2 * m2) / n)};
+  }
+};
+
+void expect_variance(const Tally& t, const splash::Moment& m, const char* what) {
+  const auto [v, se] = t.variance();
+  EXPECT_LT(std::abs(v - m.variance), 5.0 * se + 1e-12)
+      << what << ": sample variance " << v << ", moments give " << m.variance << " (se " << se << ")";
+}
+
+void expect_mean(const Tally& t, const splash::Moment& m, const char* what) {
+  const double se = std::sqrt(m.variance / t.n);
+  EXPECT_LT(std::abs(t.mean() - m.mean), 5.0 * se + 1e-12)
+      << what << ": sample mean " << t.mean() << " over " << t.n << ", moments give " << m.mean << " (se " << se << ")";
+}
+
+/// Checks the sample against the moments at one impact, where the energy bound changed fewer than
+/// 0.1 % of the events (the moments are those of the families before the bound); returns whether it
+/// compared. The energy bound is checked on every event regardless.
+bool check_impact(const splash::Bed& bed, double fr, double theta, std::uint64_t seed) {
+  SCOPED_TRACE("Fr = " + std::to_string(fr) + ", theta = " + std::to_string(theta / deg) + " deg");
+  constexpr int events = 100000;
+  splash::Generator g(seed);
+  Tally rebound, e, rebound_angle, rebound_vz, count, speed, angle, vx, vz;
+  int limited = 0;
+  for (int i = 0; i < events; ++i) {
+    const splash::SplashEvent ev = bed.sample(fr, theta, g);
+    limited += ev.energy_limited;
+    rebound.add(ev.rebound ? 1.0 : 0.0);
+    double energy = 0.0;
+    if (ev.rebound) {
+      e.add(ev.e);
+      rebound_angle.add(std::atan2(ev.rebound_velocity.z, ev.rebound_velocity.x));
+      rebound_vz.add(ev.rebound_velocity.z);
+      energy += ev.e * ev.e * fr * fr;
+    }
+    count.add(static_cast<double>(ev.ejecta.size()));
+    for (const auto& v : ev.ejecta) {
+      const double s2 = v.x * v.x + v.z * v.z;
+      speed.add(std::sqrt(s2));
+      angle.add(std::atan2(v.z, v.x));
+      vx.add(v.x);
+      vz.add(v.z);
+      energy += s2;
+    }
+    EXPECT_LE(energy, fr * fr * (1.0 + 1e-12)) << "event " << i << " carries more energy than the impact";
+  }
+  if (limited > events / 1000) return false;
+  const splash::EventMoments m = bed.moments(fr, theta);
+  const double p = m.rebound_probability;
+  expect_mean(rebound, {p, p * (1.0 - p)}, "rebound probability");
+  expect_mean(e, m.e, "e");
+  expect_mean(rebound_angle, m.rebound_angle, "rebound angle");
+  expect_mean(rebound_vz, m.rebound_vz, "rebound v_z");
+  expect_mean(count, m.ejecta_count, "ejecta count");
+  expect_mean(speed, m.ejection_speed, "ejection speed");
+  expect_mean(angle, m.ejection_angle, "ejection angle");
+  expect_mean(vx, m.ejection_vx, "ejection v_x");
+  expect_mean(vz, m.ejection_vz, "ejection v_z");
+  expect_variance(e, m.e, "e");
+  expect_variance(count, m.ejecta_count, "ejecta count");
+  expect_variance(speed, m.ejection_speed, "ejection speed");
+  expect_variance(angle, m.ejection_angle, "ejection angle");
+  return true;
+}
+
+TEST(Event, SampleMeansConvergeToTheMomentsForEveryModelWithDistributions) {
+  const auto models = models_with_distributions();
+  EXPECT_GE(models.size(), 2u) << "no shipped model has distributions";
+  for (const auto& model : models) {
+    SCOPED_TRACE(model.name());
+    const splash::Bed bed = model.bed(0.0, 0.0);
+    int compared = check_impact(bed, 40.0, 12.0 * deg, 11);
+    compared += check_impact(bed, 60.0, 40.0 * deg, 12);
+    compared += check_impact(bed, 120.0, 90.0 * deg, 13);
+    EXPECT_GE(compared, 1) << "the energy bound changed more than 0.1 % of the events at every impact";
+    if (model.cohesion_law()) {  // a wet bed moves the centres through the cohesion covariate
+      EXPECT_TRUE(check_impact(model.bed(3.0, 0.01), 120.0, 60.0 * deg, 14)) << "energy bound binding on the wet bed";
+    }
+  }
+}
+
+TEST(Event, TheCohesionCovariateIsEq31sBondEnergy) {
+  // chi = ln(1 + n xi Co / 2) = 2 ln(Fr_c / Fr_c0) of Eq. 31 with the energetic estimate's defaults.
+  const splash::EnergeticEstimate est;
+  for (double co : {0.5, 5.0, 100.0, 1000.0}) {
+    for (double omega : {1e-4, 0.01, 0.1}) {
+      const double expected = 2.0 * std::log(splash::energetic_critical_froude(est, co, omega) / est.fr_c0);
+      EXPECT_NEAR(splash::cohesion_covariate(co, omega), expected, 1e-12) << co << " " << omega;
+    }
+  }
+  EXPECT_EQ(splash::cohesion_covariate(100.0, 0.0), 0.0);  // no liquid, no bridges
+  EXPECT_EQ(splash::cohesion_covariate(0.0, 0.01), 0.0);
+  EXPECT_THROW(splash::cohesion_covariate(-1.0, 0.01), splash::Error);
+}
+
+TEST(Event, ThePapersModelCarriesTheMoistDemDistributions) {
+  // ralaiarisoa2022.toml copies dem2d-moist's [distributions] (the paper gives means only): a refit of
+  // dem2d-moist must be copied over too.
+  const splash::EventLaws* paper = splash::Model::builtin("ralaiarisoa2022").event_laws();
+  const splash::EventLaws* dem = splash::Model::builtin("dem2d-moist").event_laws();
+  ASSERT_TRUE(paper && dem);
+  auto same = [](const splash::LinearPredictor& a, const splash::LinearPredictor& b) {
+    return a.c0 == b.c0 && a.c_ln_fr == b.c_ln_fr && a.c_sin == b.c_sin && a.c_cohesion == b.c_cohesion;
+  };
+  EXPECT_TRUE(same(paper->rebound_logit, dem->rebound_logit));
+  EXPECT_TRUE(same(paper->rebound_angle_deg, dem->rebound_angle_deg));
+  EXPECT_TRUE(same(paper->ln_speed, dem->ln_speed));
+  EXPECT_TRUE(same(paper->ejection_angle_deg, dem->ejection_angle_deg));
+  EXPECT_EQ(paper->e_cv, dem->e_cv);
+  EXPECT_EQ(paper->rebound_angle_sd_deg, dem->rebound_angle_sd_deg);
+  EXPECT_EQ(paper->count, dem->count);
+  EXPECT_EQ(paper->ln_speed_sd, dem->ln_speed_sd);
+  EXPECT_EQ(paper->ejection_angle_sd_deg, dem->ejection_angle_sd_deg);
+  EXPECT_EQ(paper->speed_angle_correlation, dem->speed_angle_correlation);
+}
+
+TEST(Event, TheEnergyBoundHoldsWhereItBinds) {
+  // Just above the threshold at normal incidence the rebound leaves little energy: the bound must cut
+  // the ejecta, never the event's energy balance (checked in check_impact's loop).
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  splash::Generator g(5);
+  for (int i = 0; i < 100000; ++i) {
+    const double fr = 12.5 + 0.001 * i;
+    const splash::SplashEvent ev = bed.sample(fr, 90.0 * deg, g);
+    double energy = ev.rebound ? ev.e * ev.e * fr * fr : 0.0;
+    for (const auto& v : ev.ejecta) energy += v.x * v.x + v.z * v.z;
+    ASSERT_LE(energy, fr * fr * (1.0 + 1e-12)) << "event " << i;
+  }
+}
+
+TEST(Event, TheSameSeedGivesTheSameEventsAndBatchesEqualScalarCalls) {
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  std::vector<double> fr, theta;
+  for (int i = 0; i < 500; ++i) {
+    fr.push_back(5.0 + 0.2 * i);
+    theta.push_back((10.0 + (i % 80)) * deg);
+  }
+  splash::Generator g1(42), g2(42);
+  splash::EventBatch batch;
+  bed.sample(fr.size(), fr.data(), theta.data(), g1, batch);
+  ASSERT_EQ(batch.size(), fr.size());
+  for (std::size_t i = 0; i < fr.size(); ++i) {
+    const splash::SplashEvent ev = bed.sample(fr[i], theta[i], g2);
+    ASSERT_EQ(ev.rebound, batch.rebound[i] != 0) << i;
+    ASSERT_EQ(ev.rebound_velocity.x, batch.rebound_vx[i]) << i;
+    ASSERT_EQ(ev.rebound_velocity.z, batch.rebound_vz[i]) << i;
+    ASSERT_EQ(ev.ejecta.size(), batch.ejecta_count(i)) << i;
+    for (std::size_t k = 0; k < ev.ejecta.size(); ++k) {
+      ASSERT_EQ(ev.ejecta[k].x, batch.ejecta_vx[batch.ejecta_begin[i] + k]);
+      ASSERT_EQ(ev.ejecta[k].z, batch.ejecta_vz[batch.ejecta_begin[i] + k]);
+    }
+  }
+  EXPECT_GT(batch.ejecta_vx.size(), 1000u);  // the comparison covered many ejecta
+  EXPECT_EQ(g1.next(), g2.next());           // and both consumed the same draws
+}
+
+TEST(Event, MomentsOverANarrowSpeedDistributionAreThoseOfItsCentre) {
+  // A truncated normal of sd 1e-4 around Fr = 30: the averaged moments must equal the one-impact moments.
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  const splash::EventMoments one = bed.moments(30.0, 25.0 * deg);
+  const splash::EventMoments avg = bed.moments(splash::TruncatedNormal{30.0, 1e-4, 0.0, 1e9}, 25.0 * deg);
+  EXPECT_NEAR(avg.rebound_probability, one.rebound_probability, 1e-6);
+  EXPECT_NEAR(avg.e.mean, one.e.mean, 1e-6);
+  EXPECT_NEAR(avg.ejecta_count.mean, one.ejecta_count.mean, 1e-4);
+  EXPECT_NEAR(avg.ejecta_count.variance, one.ejecta_count.variance, 1e-3);
+  EXPECT_NEAR(avg.ejection_vz.mean, one.ejection_vz.mean, 1e-6);
+  EXPECT_NEAR(avg.energy_ratio, one.energy_ratio, 1e-6);
+}
+
+TEST(Event, MomentsOverASpeedDistributionMatchSampledImpacts) {
+  // Fr log-normal (median 25, log sd 0.4): draw Fr, then the event; the averaged moments are the
+  // population's, per rebound and per ejected grain.
+  const splash::Bed bed = test_event_model().with_range_policy(splash::RangePolicy::extrapolate).bed(0.0, 0.0);
+  const splash::LogNormal speeds{std::log(25.0), 0.4};
+  const double theta = 15.0 * deg;
+  const splash::EventMoments m = bed.moments(speeds, theta);
+  splash::Generator g(9);
+  Tally count, e, vz;
+  for (int i = 0; i < 200000; ++i) {
+    const splash::SplashEvent ev = bed.sample(splash::sample(speeds, g), theta, g);
+    count.add(static_cast<double>(ev.ejecta.size()));
+    if (ev.rebound) e.add(ev.e);
+    for (const auto& v : ev.ejecta) vz.add(v.z);
+  }
+  expect_mean(count, m.ejecta_count, "ejecta count");
+  expect_mean(e, m.e, "e");
+  expect_mean(vz, m.ejection_vz, "ejection v_z");
+}
+
+TEST(Event, UncorrelatedSpeedsHaveTheLogNormalsClosedForm) {
+  // With rho = 0 the speed is log-normal: E[v] = exp(mu + sigma^2 / 2), and a normal-incidence rebound
+  // angle centred on 90 deg has E[cos] = 0 by symmetry.
+  std::string text = test_model;
+  text.replace(text.find("-0.4"), 4, "0.0");
+  text.replace(text.find("angle_deg = [20.0, 2.0, 40.0]"), 29, "angle_deg = [90.0, 0.0, 0.0]");
+  const splash::Bed bed = splash::Model::from_toml(text, "uncorrelated.toml").bed(0.0, 0.0);
+  const double fr = 30.0, theta = 30.0 * deg;
+  const double mu = 0.8 + 0.15 * std::log(fr) - 0.2 * std::sin(theta);
+  const splash::EventMoments m = bed.moments(fr, theta);
+  EXPECT_NEAR(m.ejection_speed.mean, std::exp(mu + 0.125), 1e-12);
+  EXPECT_NEAR(m.ejection_speed.variance, (std::exp(0.25) - 1.0) * std::exp(2.0 * mu + 0.25), 1e-10);
+  EXPECT_NEAR(m.rebound_angle.mean, 90.0 * deg, 1e-9);
+  EXPECT_NEAR(m.rebound_vx.mean, 0.0, 1e-9);
+}
+
+TEST(Event, ErrorsNameTheProblem) {
+  const splash::Bed means_only = splash::Model::builtin("beladjine2007").bed(0.0, 0.0);
+  splash::Generator g(1);
+  try {
+    means_only.sample(20.0, 0.3, g);
+    FAIL() << "a model without distributions sampled";
+  } catch (const splash::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("gives means only"), std::string::npos) << e.what();
+  }
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  const double fr[] = {20.0, -1.0};
+  const double theta[] = {0.3, 0.3};
+  splash::EventBatch batch;
+  try {
+    bed.sample(2, fr, theta, g, batch);
+    FAIL() << "a negative Froude number sampled";
+  } catch (const splash::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("Fr[1]"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(bed.moments(splash::TruncatedNormal{20.0, 5.0, -1.0, 100.0}, 0.3), splash::Error);
+}
+
+TEST(Event, ModelFilesWithBrokenDistributionsAreRefused) {
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"angle_sd_deg = 30.0\n[distributions.ejecta]", "angle_sd_deg = -3.0\n[distributions.ejecta]", "angle_sd_deg"},
+      {"probability_logit = [-4.0, 2.5, -1.5]", "probability_logit = [-4.0, 2.5]", "three or four numbers"},
+      {"count = \"negative_binomial\"", "count = \"geometric\"", "unknown count family"},
+      {"speed_angle_correlation = -0.4", "speed_angle_correlation = 1.0", "in (-1, 1)"},
+      {"count_shape = 6.0\n", "", "count_shape"},
+      {"e_cv = 0.3", "e_cv = 0.3\nspread = 1", "unknown key"},
+  };
+  for (const Case& c : cases) {
+    std::string text = test_model;
+    const auto at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, std::string(c.from).size(), c.to);
+    try {
+      splash::Model::from_toml(text, "broken.toml");
+      ADD_FAILURE() << "accepted: " << c.to;
+    } catch (const splash::ModelFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
