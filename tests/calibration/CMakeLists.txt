@@ -36,3 +36,7 @@ gtest_discover_tests(test_cohesive_fit DISCOVERY_TIMEOUT 30)
 add_executable(test_family_fit test_family_fit.cpp)
 target_link_libraries(test_family_fit PRIVATE splash_fit GTest::gtest_main)
 gtest_discover_tests(test_family_fit DISCOVERY_TIMEOUT 30)
+
+add_executable(test_event_fit test_event_fit.cpp)
+target_link_libraries(test_event_fit PRIVATE splash_fit GTest::gtest_main)
+gtest_discover_tests(test_event_fit DISCOVERY_TIMEOUT 30)
