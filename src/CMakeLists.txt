@@ -87,7 +87,10 @@ add_executable(splash_cli
   cli/main.cpp
   cli/sweep.cpp
   cli/table_writer.cpp
+  cli/impact_options.cpp
   cli/eval_command.cpp
-  cli/models_command.cpp)
+  cli/models_command.cpp
+  cli/sample_command.cpp
+  cli/moments_command.cpp)
 target_link_libraries(splash_cli PRIVATE splash::splash_static CLI11::CLI11)
 set_target_properties(splash_cli PROPERTIES OUTPUT_NAME splash)

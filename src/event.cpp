@@ -40,7 +40,7 @@ struct BatchSink {
     batch.ejecta_vx.push_back(vx);
     batch.ejecta_vz.push_back(vz);
   }
-  void energy_limited() { ++batch.energy_limited_events; }
+  void energy_limited() { batch.energy_limited[i] = 1; }
 };
 
 /// One event of an impact with validated (fr, theta) and mean ejecta count n_mean on a bed of cohesion
@@ -55,8 +55,10 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   double energy_left = 1.0;  // the fraction of it left in the bed
   if (g.uniform() < c.rebound_probability) {
     const double e = c.e_sd > 0.0 ? detail::truncated_normal(c.e_mean, c.e_sd, 0.0, 1.0, g) : c.e_mean;
-    const double angle =
-        detail::truncated_normal(c.rebound_angle, c.rebound_angle_sd, 0.0, detail::pi, g);
+    const double z = c.e_sd > 0.0 ? (e - c.e_mean) / c.e_sd : 0.0;  // e's standardised parent normal
+    const double rho = laws.e_angle_correlation;
+    const double angle = detail::truncated_normal(c.rebound_angle + rho * c.rebound_angle_sd * z,
+                                                  c.rebound_angle_sd * std::sqrt(1.0 - rho * rho), 0.0, detail::pi, g);
     const double speed = e * fr;
     sink.rebound(e, speed * std::cos(angle), speed * std::sin(angle));
     energy -= speed * speed;
@@ -111,7 +113,7 @@ void Bed::sample(std::size_t n, const double* fr, const double* theta, Generator
   out.ejecta_begin.assign(n + 1, 0);
   out.ejecta_vx.clear();
   out.ejecta_vz.clear();
-  out.energy_limited_events = 0;
+  out.energy_limited.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     BatchSink sink{out, i};
     draw_event(model_->data, chi_, fr[i], theta[i], n_mean[i], g, sink);

@@ -21,6 +21,7 @@ using ModelReader = TableReader<ModelFileError>;
 bool positive(double x) { return x > 0.0; }
 bool non_negative(double x) { return x >= 0.0; }
 bool any_finite(double) { return true; }
+bool correlation(double r) { return r > -1.0 && r < 1.0; }
 
 std::string value_text(const toml::node& node) {
   if (node.is_string()) return *node.value<std::string>();
@@ -123,7 +124,7 @@ LinearPredictor read_predictor(ModelReader& reader, std::string_view key) {
 }
 
 const std::initializer_list<std::string_view> rebound_distribution_keys = {"probability_logit", "e_cv", "angle_deg",
-                                                                               "angle_sd_deg"};
+                                                                           "angle_sd_deg", "e_angle_correlation"};
 const std::initializer_list<std::string_view> ejecta_distribution_keys = {
     "count", "count_shape", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation"};
 
@@ -138,6 +139,7 @@ std::optional<EventLaws> read_distributions(ModelReader& root) {
     laws.e_cv = rebound.number("e_cv", positive, "> 0");
     laws.rebound_angle_deg = read_predictor(rebound, "angle_deg");
     laws.rebound_angle_sd_deg = rebound.number("angle_sd_deg", positive, "> 0");
+    laws.e_angle_correlation = rebound.number("e_angle_correlation", correlation, "in (-1, 1)");
     rebound.reject_unknown(rebound_distribution_keys);
   }
   {
@@ -156,8 +158,7 @@ std::optional<EventLaws> read_distributions(ModelReader& root) {
     laws.ln_speed_sd = ejecta.number("ln_speed_sd", positive, "> 0");
     laws.ejection_angle_deg = read_predictor(ejecta, "angle_deg");
     laws.ejection_angle_sd_deg = ejecta.number("angle_sd_deg", positive, "> 0");
-    laws.speed_angle_correlation =
-        ejecta.number("speed_angle_correlation", [](double r) { return r > -1.0 && r < 1.0; }, "in (-1, 1)");
+    laws.speed_angle_correlation = ejecta.number("speed_angle_correlation", correlation, "in (-1, 1)");
     ejecta.reject_unknown(laws.count == CountFamily::poisson
                               ? std::initializer_list<std::string_view>{"count", "ln_speed", "ln_speed_sd", "angle_deg",
                                                                         "angle_sd_deg", "speed_angle_correlation"}

@@ -86,6 +86,33 @@ AngleRaw truncated_angle(double mu, double sd) {
   return r;
 }
 
+/// A quantity x(z) of a standard normal z restricted to [z_lo, z_hi], and an angle correlated with z:
+/// angle | z normal(mu + rho sd z, sd sqrt(1 - rho^2)) truncated to (0, pi) (event.hpp's rebound and
+/// ejecta). Raw moments of x, of the angle, and of x cos(angle), x sin(angle).
+struct CorrelatedRaw {
+  Raw x, x_cos, x_sin;
+  AngleRaw angle;
+};
+
+template <typename X>
+CorrelatedRaw correlated(double z_lo, double z_hi, X&& x_of, double mu, double sd, double rho) {
+  CorrelatedRaw r;
+  const double sd_given_z = sd * std::sqrt(1.0 - rho * rho);
+  double mass = 0.0;
+  integrate(std::fmax(z_lo, -9.0), std::fmin(z_hi, 9.0), 8, [&](double z, double w) {
+    const double density = w * std::exp(-0.5 * z * z);
+    const double x = x_of(z);
+    const AngleRaw a = truncated_angle(mu + rho * sd * z, sd_given_z);
+    mass += density;
+    r.x.add({x, x * x}, density);
+    r.angle.add(a, density);
+    r.x_cos.add({x * a.cos.m1, x * x * a.cos.m2}, density);
+    r.x_sin.add({x * a.sin.m1, x * x * a.sin.m2}, density);
+  });
+  for (Raw* q : {&r.x, &r.x_cos, &r.x_sin, &r.angle.angle, &r.angle.cos, &r.angle.sin}) q->scale(1.0 / mass);
+  return r;
+}
+
 /// Raw moments of one impact, each with the weight that averages it over impacts.
 struct ImpactRaw {
   double probability = 0.0;  // weight of the rebound quantities
@@ -109,12 +136,17 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   const EventLaws& laws = *model.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
 
-  // Rebound: e and its angle are independent draws.
+  // Rebound: e = e_mean + e_sd z on [0, 1], its angle correlated with z.
   r.probability = c.rebound_probability;
   double e4 = std::pow(c.e_mean, 4);  // E[e^4], for the count's variance
   if (c.e_sd > 0.0) {
-    const detail::TruncatedMoments e = detail::truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0);
-    r.e = {e.m1, e.m2};
+    const CorrelatedRaw reb = correlated(
+        -c.e_mean / c.e_sd, (1.0 - c.e_mean) / c.e_sd, [&](double z) { return c.e_mean + c.e_sd * z; },
+        c.rebound_angle, c.rebound_angle_sd, laws.e_angle_correlation);
+    r.e = reb.x;
+    r.rebound_angle = reb.angle;
+    r.rebound_vx = reb.x_cos;
+    r.rebound_vz = reb.x_sin;
     double mass = 0.0, sum = 0.0;
     integrate(std::fmax(0.0, c.e_mean - 9.0 * c.e_sd), std::fmin(1.0, c.e_mean + 9.0 * c.e_sd), 2,
               [&](double x, double w) {
@@ -123,12 +155,16 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
                 sum += density * x * x * x * x;
               });
     e4 = sum / mass;
-  } else {
+  } else {  // e fixed: the angle is its own truncated normal
     r.e = {c.e_mean, c.e_mean * c.e_mean};
+    r.rebound_angle = truncated_angle(c.rebound_angle, c.rebound_angle_sd);
+    r.rebound_vx = {c.e_mean * r.rebound_angle.cos.m1, r.e.m2 * r.rebound_angle.cos.m2};
+    r.rebound_vz = {c.e_mean * r.rebound_angle.sin.m1, r.e.m2 * r.rebound_angle.sin.m2};
   }
-  r.rebound_angle = truncated_angle(c.rebound_angle, c.rebound_angle_sd);
-  r.rebound_vx = {fr * r.e.m1 * r.rebound_angle.cos.m1, fr * fr * r.e.m2 * r.rebound_angle.cos.m2};
-  r.rebound_vz = {fr * r.e.m1 * r.rebound_angle.sin.m1, fr * fr * r.e.m2 * r.rebound_angle.sin.m2};
+  r.rebound_vx.m1 *= fr;
+  r.rebound_vx.m2 *= fr * fr;
+  r.rebound_vz.m1 *= fr;
+  r.rebound_vz.m2 *= fr * fr;
 
   // Count: given the event's energy left in the bed (1 - e^2, or 1 without a rebound) its mean is
   // lambda = N_ej (1 - e^2) / E[1 - e^2]; E[N^2] = E[lambda] + E[lambda^2] (1 + 1/k for the negative
@@ -141,26 +177,16 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   r.count = {n_mean, n_mean + lambda2 * dispersion};
   r.count_mean = n_mean;
 
-  // An ejectum: ln(speed) = mu + sigma z, the angle normal given z (event.hpp). Its speed moments are
-  // the log-normal's; the rest integrates over z, the angle's moments given z by truncated_angle.
-  const double sigma = laws.ln_speed_sd, rho = laws.speed_angle_correlation;
+  // An ejectum: ln(speed) = mu + sigma z, the angle correlated with z (event.hpp). Its speed moments
+  // are the log-normal's closed forms.
+  const double sigma = laws.ln_speed_sd;
   r.speed = {std::exp(c.ln_speed + 0.5 * sigma * sigma), std::exp(2.0 * c.ln_speed + 2.0 * sigma * sigma)};
-  const double sd_given_speed = c.ejection_angle_sd * std::sqrt(1.0 - rho * rho);
-  double mass = 0.0;
-  integrate(-10.0, 10.0, 10, [&](double z, double w) {
-    const double density = w * std::exp(-0.5 * z * z);
-    const double v = std::exp(c.ln_speed + sigma * z);
-    const AngleRaw a = truncated_angle(c.ejection_angle + rho * c.ejection_angle_sd * z, sd_given_speed);
-    mass += density;
-    r.ejection_angle.add(a, density);
-    r.ejection_vx.add({v * a.cos.m1, v * v * a.cos.m2}, density);
-    r.ejection_vz.add({v * a.sin.m1, v * v * a.sin.m2}, density);
-  });
-  r.ejection_angle.angle.scale(1.0 / mass);
-  r.ejection_angle.cos.scale(1.0 / mass);
-  r.ejection_angle.sin.scale(1.0 / mass);
-  r.ejection_vx.scale(1.0 / mass);
-  r.ejection_vz.scale(1.0 / mass);
+  const CorrelatedRaw ej = correlated(
+      -HUGE_VAL, HUGE_VAL, [&](double z) { return std::exp(c.ln_speed + sigma * z); }, c.ejection_angle,
+      c.ejection_angle_sd, laws.speed_angle_correlation);
+  r.ejection_angle = ej.angle;
+  r.ejection_vx = ej.x_cos;
+  r.ejection_vz = ej.x_sin;
 
   r.energy_out = r.probability * fr * fr * r.e.m2 + n_mean * r.speed.m2;
   r.momentum_out_x = r.probability * r.rebound_vx.m1 + n_mean * r.ejection_vx.m1;

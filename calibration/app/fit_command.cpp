@@ -194,9 +194,11 @@ std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::Impac
     fit::EventFit f = fit::fit_events(records, splash::ReboundLaw{A.value, B.value, A_z.value, B_z.value});
     const splash::EventLaws& l = f.laws;
     std::printf("distributions (%zu ejecta):\n", f.ejecta);
-    std::printf("  rebound logit [%.3f, %.3f, %.3f], e_cv %.3f +- %.3f, rebound angle [%.1f, %.1f, %.1f] sd %.1f deg\n",
+    std::printf("  rebound logit [%.3f, %.3f, %.3f], e_cv %.3f +- %.3f, rebound angle [%.1f, %.1f, %.1f] sd %.1f deg, "
+                "correlation with e %.3f +- %.3f\n",
                 l.rebound_logit.c0, l.rebound_logit.c_ln_fr, l.rebound_logit.c_sin, l.e_cv, f.e_cv_se,
-                l.rebound_angle_deg.c0, l.rebound_angle_deg.c_ln_fr, l.rebound_angle_deg.c_sin, l.rebound_angle_sd_deg);
+                l.rebound_angle_deg.c0, l.rebound_angle_deg.c_ln_fr, l.rebound_angle_deg.c_sin, l.rebound_angle_sd_deg,
+                l.e_angle_correlation, f.e_angle_correlation_se);
     std::printf("  counts %s (AIC Poisson %.1f, negative binomial %.1f, Poisson at the point mean %.1f)\n",
                 l.count == splash::CountFamily::poisson ? "Poisson" : "negative binomial", f.aic_poisson,
                 f.aic_negative_binomial, f.aic_poisson_point_mean);

@@ -112,11 +112,14 @@ void fit_rebound_probability(const std::vector<campaign::ImpactRecord>& records,
   out.rebound_logit_se = errors(information.inverse().diagonal().cwiseSqrt(), regressors);
 }
 
+/// Eq. 8's e at an impact, clipped to [1e-6, 1] as the runtime clips it.
+double clipped_restitution(const splash::ReboundLaw& law, double theta_deg) {
+  return std::fmin(1.0, std::fmax(1e-6, splash::restitution_mean(law, theta_deg * pi / 180.0)));
+}
+
 void fit_restitution_spread(const std::vector<const campaign::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
                             EventFit& out) {
-  auto mean_e = [&](const campaign::ImpactRecord* r) {
-    return std::fmin(1.0, std::fmax(1e-6, splash::restitution_mean(law, r->theta_deg * pi / 180.0)));
-  };
+  auto mean_e = [&](const campaign::ImpactRecord* r) { return clipped_restitution(law, r->theta_deg); };
   const LikelihoodFit f = maximise_likelihood(
       [&](const Eigen::VectorXd& p) {
         const double cv = std::exp(p[0]);
@@ -132,24 +135,59 @@ void fit_restitution_spread(const std::vector<const campaign::ImpactRecord*>& re
   out.goodness.push_back(ks("e", std::move(u)));
 }
 
-void fit_rebound_angle(const std::vector<const campaign::ImpactRecord*>& rebounds, const Regressors& regressors,
-                       EventFit& out) {
-  const Eigen::Index k = regressors.size();
-  Eigen::MatrixXd x(rebounds.size(), k);
-  Eigen::VectorXd y(rebounds.size());
-  for (std::size_t i = 0; i < rebounds.size(); ++i) {
-    x.row(i) = regressors(*rebounds[i]);
-    y[i] = rebounds[i]->outcome.rebound_angle_deg;
-  }
-  const LikelihoodFit f = truncated_regression(x, y, 0.0, 180.0);
-  out.laws.rebound_angle_deg = predictor(f.value, regressors);
-  out.rebound_angle_se = errors(f.standard_error, regressors);
-  out.laws.rebound_angle_sd_deg = std::exp(f.value[k]);
-  out.rebound_angle_sd_se = out.laws.rebound_angle_sd_deg * f.standard_error[k];
-  const Eigen::VectorXd mu = x * f.value.head(k);
+/// An angle (degrees) ~ normal(X b + gamma z, tau) truncated to (0, 180), z a standardised normal the
+/// angle is correlated with: gamma = rho s, tau = s sqrt(1 - rho^2).
+struct CorrelatedAngle {
+  splash::LinearPredictor centre;
+  std::array<double, 4> centre_se{};
+  double sd = 0.0, sd_se = 0.0, rho = 0.0, rho_se = 0.0;
+};
+
+CorrelatedAngle fit_correlated_angle(const Eigen::MatrixXd& x, const Eigen::VectorXd& z, const Eigen::VectorXd& angle,
+                                     const Regressors& regressors, const std::string& quantity, EventFit& out) {
+  const Eigen::Index k = regressors.size(), n = x.rows();
+  Eigen::MatrixXd xa(n, k + 1);
+  xa << x, z;
+  const LikelihoodFit f = truncated_regression(xa, angle, 0.0, 180.0);
+  const double gamma = f.value[k], tau = std::exp(f.value[k + 1]);
+  CorrelatedAngle a;
+  a.sd = std::hypot(gamma, tau);
+  a.rho = gamma / a.sd;
+  a.centre = predictor(f.value, regressors);
+  a.centre_se = errors(f.standard_error, regressors);
+  // The delta method from (gamma, ln tau) to s and rho.
+  const Eigen::Matrix2d c = f.covariance.bottomRightCorner(2, 2);
+  const double s3 = a.sd * a.sd * a.sd;
+  const Eigen::Vector2d ds{gamma / a.sd, tau * tau / a.sd}, drho{tau * tau / s3, -gamma * tau * tau / s3};
+  a.sd_se = std::sqrt(ds.dot(c * ds));
+  a.rho_se = std::sqrt(drho.dot(c * drho));
+  const Eigen::VectorXd mu = xa * f.value.head(k + 1);
   std::vector<double> u;
-  for (Eigen::Index i = 0; i < y.size(); ++i) u.push_back(truncated_cdf(y[i], mu[i], out.laws.rebound_angle_sd_deg, 0.0, 180.0));
-  out.goodness.push_back(ks("rebound_angle", std::move(u)));
+  for (Eigen::Index j = 0; j < n; ++j) u.push_back(truncated_cdf(angle[j], mu[j], tau, 0.0, 180.0));
+  out.goodness.push_back(ks(quantity, std::move(u)));
+  return a;
+}
+
+/// The rebound angle given e's standardised parent normal, (e - mean) / (e_cv mean).
+void fit_rebound_angle(const std::vector<const campaign::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
+                       const Regressors& regressors, EventFit& out) {
+  const Eigen::Index n = static_cast<Eigen::Index>(rebounds.size());
+  Eigen::MatrixXd x(n, regressors.size());
+  Eigen::VectorXd z(n), angle(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const campaign::ImpactRecord& r = *rebounds[static_cast<std::size_t>(i)];
+    x.row(i) = regressors(r);
+    const double mean = clipped_restitution(law, r.theta_deg);
+    z[i] = (r.outcome.e - mean) / (out.laws.e_cv * mean);
+    angle[i] = r.outcome.rebound_angle_deg;
+  }
+  const CorrelatedAngle a = fit_correlated_angle(x, z, angle, regressors, "rebound_angle", out);
+  out.laws.rebound_angle_deg = a.centre;
+  out.rebound_angle_se = a.centre_se;
+  out.laws.rebound_angle_sd_deg = a.sd;
+  out.rebound_angle_sd_se = a.sd_se;
+  out.laws.e_angle_correlation = a.rho;
+  out.e_angle_correlation_se = a.rho_se;
 }
 
 /// ln(speed) by least squares, then the angle given the standardised ln(speed).
@@ -183,25 +221,13 @@ void fit_ejecta_velocities(const std::vector<campaign::ImpactRecord>& records, c
   for (Eigen::Index j = 0; j < n; ++j) u.push_back(0.5 * std::erfc(-z[j] * inv_sqrt2));
   out.goodness.push_back(ks("ln_speed", std::move(u)));
 
-  // angle ~ N(X b + gamma z, tau) on (0, 180): gamma = rho s, tau = s sqrt(1 - rho^2).
-  Eigen::MatrixXd xa(n, k + 1);
-  xa << x, z;
-  const LikelihoodFit f = truncated_regression(xa, angle, 0.0, 180.0);
-  const double gamma = f.value[k], tau = std::exp(f.value[k + 1]);
-  const double s = std::hypot(gamma, tau), rho = gamma / s;
-  out.laws.ejection_angle_deg = predictor(f.value, regressors);
-  out.ejection_angle_se = errors(f.standard_error, regressors);
-  out.laws.ejection_angle_sd_deg = s;
-  out.laws.speed_angle_correlation = rho;
-  // The delta method from (gamma, ln tau) to s and rho.
-  Eigen::Matrix2d c = f.covariance.bottomRightCorner(2, 2);
-  const Eigen::Vector2d ds{gamma / s, tau * tau / s}, drho{tau * tau / (s * s * s), -gamma * tau * tau / (s * s * s)};
-  out.ejection_angle_sd_se = std::sqrt(ds.dot(c * ds));
-  out.correlation_se = std::sqrt(drho.dot(c * drho));
-  const Eigen::VectorXd mu = xa * f.value.head(k + 1);
-  std::vector<double> ua;
-  for (Eigen::Index j = 0; j < n; ++j) ua.push_back(truncated_cdf(angle[j], mu[j], tau, 0.0, 180.0));
-  out.goodness.push_back(ks("ejection_angle", std::move(ua)));
+  const CorrelatedAngle a = fit_correlated_angle(x, z, angle, regressors, "ejection_angle", out);
+  out.laws.ejection_angle_deg = a.centre;
+  out.ejection_angle_se = a.centre_se;
+  out.laws.ejection_angle_sd_deg = a.sd;
+  out.ejection_angle_sd_se = a.sd_se;
+  out.laws.speed_angle_correlation = a.rho;
+  out.correlation_se = a.rho_se;
 }
 
 /// Poisson and negative binomial counts around each impact's mean.
@@ -281,7 +307,7 @@ EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const sp
   }
   fit_rebound_probability(records, regressors, out);
   fit_restitution_spread(rebounds, rebound, out);
-  fit_rebound_angle(rebounds, regressors, out);
+  fit_rebound_angle(rebounds, rebound, regressors, out);
   fit_counts(records, out);
   fit_ejecta_velocities(records, regressors, out);
   return out;

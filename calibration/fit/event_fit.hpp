@@ -5,7 +5,8 @@
 //   rebound probability   logistic regression on [1, ln Fr, sin theta] (and the cohesion covariate
 //                         chi of event.hpp when the records include cohesive beds: so below);
 //   e                     normal of mean Eq. 8 and sd e_cv times it, truncated to [0, 1];
-//   rebound angle         normal regression truncated to (0, 180) deg;
+//   rebound angle         normal regression on [1, ln Fr, sin theta, z_e] truncated to (0, 180) deg,
+//                         z_e = (e - Eq. 8) / (e_cv Eq. 8): its correlation with e;
 //   ejecta count          Poisson or negative binomial (chosen by AIC) with each impact's mean
 //                         N_point (1 - e^2) / mean of (1 - e^2) at its point: Eq. 11 event by event;
 //   ln(ejection speed)    normal regression (least squares is its maximum likelihood);
@@ -42,7 +43,7 @@ struct EventFit {
   /// Standard errors (inverse Hessian of -ln L; least squares for ln(speed)).
   std::array<double, 4> rebound_logit_se{}, rebound_angle_se{}, ln_speed_se{}, ejection_angle_se{};
   double e_cv_se = 0.0, rebound_angle_sd_se = 0.0, count_shape_se = 0.0, ln_speed_sd_se = 0.0;
-  double ejection_angle_sd_se = 0.0, correlation_se = 0.0;
+  double ejection_angle_sd_se = 0.0, correlation_se = 0.0, e_angle_correlation_se = 0.0;
   /// AIC of the counts (their point means are common to all three and left out).
   double aic_poisson = 0.0;             ///< Poisson, mean following the energy left (Eq. 11 per event)
   double aic_negative_binomial = 0.0;   ///< the same, negative binomial (+infinity if its shape runs off)

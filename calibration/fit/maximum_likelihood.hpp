@@ -1,6 +1,7 @@
 // Maximum likelihood behind a small interface: the negative log-likelihood as a function of an Eigen
-// vector, GSL's Nelder-Mead simplex (gsl_multimin nmsimplex2) to minimise it, and the covariance from
-// the inverse of its Hessian (central differences) at the minimum. GSL stays in calibration/.
+// vector, GSL's BFGS (gsl_multimin vector_bfgs2, gradients by central differences) to minimise it,
+// and the covariance from the inverse of its Hessian (central differences) at the minimum. GSL stays
+// in calibration/.
 #ifndef FIT_MAXIMUM_LIKELIHOOD_HPP
 #define FIT_MAXIMUM_LIKELIHOOD_HPP
 
@@ -20,8 +21,8 @@ struct LikelihoodFit {
   double log_likelihood = 0.0;     ///< at the maximum
 };
 
-/// Minimises `nll` from `start`, with initial simplex steps `step` (one per parameter, in the
-/// parameter's units). Throws FitError if the minimum is not found or its Hessian is not positive
+/// Minimises `nll` from `start`; `step` gives each parameter's scale (its units for the search and the
+/// finite differences: a tenth of its expected uncertainty range is about right). Throws FitError if the minimum is not found or its Hessian is not positive
 /// definite (a parameter the data do not constrain).
 LikelihoodFit maximise_likelihood(const NegativeLogLikelihood& nll, const Eigen::VectorXd& start,
                                   const Eigen::VectorXd& step);

@@ -57,7 +57,8 @@ std::string distributions_toml(const EventFit& f) {
     << "; Poisson without the energy conditioning " << num(f.aic_poisson_point_mean) << "\n"
     << "[distributions.rebound]\n"
     << "probability_logit = " << coefficients(l.rebound_logit, f.cohesion_fitted) << "\ne_cv = " << num(l.e_cv) << "\nangle_deg = "
-    << coefficients(l.rebound_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.rebound_angle_sd_deg) << "\n\n"
+    << coefficients(l.rebound_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.rebound_angle_sd_deg)
+    << "\ne_angle_correlation = " << num(l.e_angle_correlation) << "\n\n"
     << "[distributions.ejecta]\n"
     << "count = " << (l.count == splash::CountFamily::poisson ? "\"poisson\"" : "\"negative_binomial\"\ncount_shape = " + num(l.count_shape))
     << "\nln_speed = " << coefficients(l.ln_speed, f.cohesion_fitted) << "\nln_speed_sd = " << num(l.ln_speed_sd) << "\nangle_deg = "
@@ -70,7 +71,8 @@ std::string distributions_uncertainty_toml(const EventFit& f) {
   std::ostringstream o;
   o << "\n[uncertainty.distributions.rebound]\n"
     << "probability_logit = " << coefficients(f.rebound_logit_se, f.cohesion_fitted) << "\ne_cv = " << num(f.e_cv_se) << "\nangle_deg = "
-    << coefficients(f.rebound_angle_se, f.cohesion_fitted) << "\nangle_sd_deg = " << num(f.rebound_angle_sd_se) << "\n\n"
+    << coefficients(f.rebound_angle_se, f.cohesion_fitted) << "\nangle_sd_deg = " << num(f.rebound_angle_sd_se)
+    << "\ne_angle_correlation = " << num(f.e_angle_correlation_se) << "\n\n"
     << "[uncertainty.distributions.ejecta]\n";
   if (f.laws.count == splash::CountFamily::negative_binomial) o << "count_shape = " << num(f.count_shape_se) << "\n";
   o << "ln_speed = " << coefficients(f.ln_speed_se, f.cohesion_fitted) << "\nln_speed_sd = " << num(f.ln_speed_sd_se) << "\nangle_deg = "

@@ -7,8 +7,9 @@
 //     bed's cohesion;
 //   - rebound speed ratio e = |v_out| / |v_in|: normal with the mean of Eq. 8 and sd e_cv times that
 //     mean, truncated to [0, 1] (a rebound never gains energy);
-//   - rebound angle: normal with a linear predictor for its mean (degrees), truncated to (0, 180)
-//     degrees (above 90: thrown back against the impact's direction);
+//   - rebound angle: normal with a linear predictor for its mean (degrees), correlated with e (a
+//     grazing grain that keeps its speed keeps its direction), truncated to (0, 180) degrees (above 90:
+//     thrown back against the impact's direction);
 //   - ejecta count: Poisson or negative binomial; its mean over events is N_ej of Eqs. 10-11 and
 //     22-23, and event by event it follows the energy the rebound left in the bed, N_ej (1 - e^2) /
 //     E[1 - e^2] (Eq. 11 applied to each impact; no rebound leaves all of it);
@@ -60,6 +61,7 @@ struct EventLaws {
   double e_cv = 0.3;                     ///< sd of e over its mean (Eq. 8), > 0
   LinearPredictor rebound_angle_deg;     ///< centre of the rebound angle, degrees
   double rebound_angle_sd_deg = 30.0;    ///< its sd before truncation, degrees, > 0
+  double e_angle_correlation = 0.0;      ///< correlation of e's parent normal and the angle, in (-1, 1)
   CountFamily count = CountFamily::poisson;
   double count_shape = 0.0;              ///< negative binomial shape k, > 0 (unused for Poisson)
   LinearPredictor ln_speed;              ///< centre of ln(ejection speed / sqrt(g d))
@@ -94,7 +96,7 @@ struct EventBatch {
   std::vector<std::int64_t> ejecta_begin;  ///< n + 1 offsets, the first 0
   std::vector<double> ejecta_vx;
   std::vector<double> ejecta_vz;
-  std::size_t energy_limited_events = 0;  ///< how many events the energy bound changed
+  std::vector<std::uint8_t> energy_limited;  ///< 1 where the energy bound changed the event
   std::size_t size() const noexcept { return rebound.size(); }
   std::size_t ejecta_count(std::size_t i) const noexcept {
     return static_cast<std::size_t>(ejecta_begin[i + 1] - ejecta_begin[i]);

@@ -13,6 +13,10 @@ namespace splash::cli {
 void add_eval_command(CLI::App& app);
 /// `splash models`: the models compiled in, and where each comes from.
 void add_models_command(CLI::App& app);
+/// `splash sample`: splash events drawn from a model's distributions, as CSV.
+void add_sample_command(CLI::App& app);
+/// `splash moments`: means and variances of the splash event, per impact or over impact speeds.
+void add_moments_command(CLI::App& app);
 
 }  // namespace splash::cli
 

@@ -17,11 +17,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   splash::cli::add_eval_command(app);
   splash::cli::add_models_command(app);
+  splash::cli::add_sample_command(app);
+  splash::cli::add_moments_command(app);
   try {
     // CLI11 would only say that a subcommand is required; name the word it did not know.
     const auto known = app.get_subcommands([&](const CLI::App* sub) { return argc > 1 && sub->check_name(argv[1]); });
     if (argc > 1 && argv[1][0] != '-' && known.empty()) {
-      std::cerr << "splash: error: unknown command '" << argv[1] << "' (commands: eval, models)\n";
+      std::cerr << "splash: error: unknown command '" << argv[1] << "' (commands: eval, models, sample, moments)\n";
       return 2;
     }
     // Subcommand callbacks run inside the parse: their splash::Error lands below.

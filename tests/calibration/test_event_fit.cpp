@@ -43,6 +43,7 @@ probability_logit = [-1.0, 1.5, -2.0, -0.5]
 e_cv = 0.3
 angle_deg = [20.0, 4.0, 40.0, 3.0]
 angle_sd_deg = 25.0
+e_angle_correlation = -0.7
 [distributions.ejecta]
 )" + count + R"(
 ln_speed = [0.8, 0.1, -0.2, 0.3]
@@ -115,6 +116,7 @@ void expect_recovers(const splash::Model& model, const fit::EventFit& f) {
   expect_within(f.laws.e_cv, f.e_cv_se, t.e_cv, "e_cv");
   expect_predictor(f.laws.rebound_angle_deg, f.rebound_angle_se, t.rebound_angle_deg, "rebound angle");
   expect_within(f.laws.rebound_angle_sd_deg, f.rebound_angle_sd_se, t.rebound_angle_sd_deg, "rebound angle sd");
+  expect_within(f.laws.e_angle_correlation, f.e_angle_correlation_se, t.e_angle_correlation, "e-angle correlation");
   expect_predictor(f.laws.ln_speed, f.ln_speed_se, t.ln_speed, "ln speed");
   expect_within(f.laws.ln_speed_sd, f.ln_speed_sd_se, t.ln_speed_sd, "ln speed sd");
   expect_predictor(f.laws.ejection_angle_deg, f.ejection_angle_se, t.ejection_angle_deg, "ejection angle");

@@ -4,6 +4,8 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
@@ -145,20 +148,97 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"eval --fr 10 --theta 10 --model /nonexistent.toml", "cannot open the model file"},
                     BadInput{"eval --fr 10 --theta 10 --range-policy maybe", "expected error, warn or extrapolate"},
                     BadInput{"eval --fr 10 --theta 10 --bogus", "bogus"},
-                    BadInput{"frobnicate", "unknown command 'frobnicate' (commands: eval, models)"},
+                    BadInput{"frobnicate", "unknown command 'frobnicate' (commands: eval, models, sample, moments)"},
+                    BadInput{"sample -n 0 --fr 20 --theta 10", "-n 0: the number of events must be >= 1"},
+                    BadInput{"sample --fr 20 --theta 10 --model beladjine2007", "gives means only"},
+                    BadInput{"moments --fr-distribution gamma:3 --theta 10", "unknown family 'gamma'"},
+                    BadInput{"moments --fr-distribution lognormal:3 --theta 10", "takes 2 parameters"},
+                    BadInput{"moments --fr 20 --fr-distribution exponential:20 --theta 10", "not both"},
                     BadInput{"", "subcommand"}));
+
+/// The numbers of one CSV line (a field that is not a number reads as NaN).
+std::vector<double> csv_numbers(const std::string& line) {
+  std::vector<double> out;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(field.c_str(), &end);
+    out.push_back(end != field.c_str() && *end == '\0' ? x : std::nan(""));
+  }
+  return out;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(CliSample, EventsAndTheirEjectaAreReproducibleAndEnergyBounded) {
+  const std::string ejecta = testing::TempDir() + "splash_cli_ejecta_" + std::to_string(getpid()) + ".csv";
+  const std::string args = "sample -n 300 --seed 5 --fr 40 --theta 12 --model dem2d-dry --ejecta " + ejecta;
+  const CliRun r = splash(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> events = lines_of(r.out);
+  const std::vector<std::string> grains = lines_of(slurp(ejecta));
+  ASSERT_EQ(events.size(), 301u);
+  EXPECT_EQ(events[0], "event,Fr,theta_deg,Co,Omega,rebound,e,rebound_vx,rebound_vz,rebound_angle_deg,n_ej,energy_limited");
+  EXPECT_EQ(grains[0], "event,vx,vz,speed,angle_deg");
+  // Per event: its ejecta rows are as many as its n_ej, and e^2 Fr^2 + sum |v|^2 <= Fr^2.
+  std::vector<double> energy(300, 0.0), count(300, 0.0);
+  for (std::size_t i = 1; i < grains.size(); ++i) {
+    const auto g = csv_numbers(grains[i]);
+    const auto id = static_cast<std::size_t>(g[0]);
+    count[id] += 1.0;
+    energy[id] += g[3] * g[3];
+  }
+  for (std::size_t i = 1; i < events.size(); ++i) {
+    const auto e = csv_numbers(events[i]);
+    EXPECT_EQ(e[10], count[i - 1]) << events[i];
+    EXPECT_LE(e[6] * e[6] * 1600.0 + energy[i - 1], 1600.0 * (1.0 + 1e-12)) << events[i];
+  }
+  EXPECT_EQ(splash(args).out, r.out);  // the same seed: the same events
+  EXPECT_EQ(slurp(ejecta), slurp(ejecta));
+  EXPECT_NE(splash("sample -n 300 --seed 6 --fr 40 --theta 12 --model dem2d-dry").out, r.out);
+  std::remove(ejecta.c_str());
+}
+
+TEST(CliSample, MeanEjectaCountIsEq10sAndMomentsAgree) {
+  // Over 20,000 events the mean n_ej lies within 5 standard errors of `splash eval`'s N_ej (Eq. 10),
+  // and `splash moments` gives that N_ej to the digit.
+  const double n_ej = csv_numbers(lines_of(splash("eval --fr 40 --theta 30 --model dem2d-dry --format csv").out)[1])[6];
+  const auto moments = lines_of(splash("moments --fr 40 --theta 30 --model dem2d-dry --format csv").out);
+  ASSERT_EQ(moments.size(), 2u);
+  const auto m = csv_numbers(moments[1]);
+  EXPECT_NEAR(m[11], n_ej, 1e-12 * n_ej);  // N_mean
+  const auto events = lines_of(splash("sample -n 20000 --seed 3 --fr 40 --theta 30 --model dem2d-dry").out);
+  double sum = 0.0;
+  for (std::size_t i = 1; i < events.size(); ++i) sum += csv_numbers(events[i])[10];
+  const double mean = sum / 20000.0;
+  EXPECT_LT(std::abs(mean - n_ej), 5.0 * std::sqrt(m[12] / 20000.0)) << "sample mean " << mean << ", Eq. 10 " << n_ej;
+}
+
+TEST(CliMoments, AveragesOverASpeedDistribution) {
+  const CliRun r = splash("moments --fr-distribution lognormal:3.4:0.3 --theta 12,40 --model dem2d-dry --format csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = lines_of(r.out);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].rfind("lognormal:3.4:0.3,12,0,0,", 0), 0u) << rows[1];
+  EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), ','), std::count(rows[1].begin(), rows[1].end(), ','));
+}
 
 TEST(CliModels, ListsEveryBuiltinWithItsSource) {
   const CliRun r = splash("models --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("beladjine2007,experiment,no,"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("ralaiarisoa2022,publication,yes,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("beladjine2007,experiment,no,no,"), std::string::npos) << r.out;  // cohesion, distributions
+  EXPECT_NE(r.out.find("ralaiarisoa2022,publication,yes,yes,"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("10.1103/PhysRevE.105.054902"), std::string::npos);
   EXPECT_NE(r.out.find("10.1103/PhysRevE.75.061305"), std::string::npos);
 }
 
 TEST(CliHelp, HelpEverywhereExitsZero) {
-  for (const char* args : {"--help", "eval --help", "models --help"}) {
+  for (const char* args : {"--help", "eval --help", "models --help", "sample --help", "moments --help"}) {
     const CliRun r = splash(args);
     EXPECT_EQ(r.status, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;

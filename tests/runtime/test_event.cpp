@@ -36,6 +36,7 @@ probability_logit = [-4.0, 2.5, -1.5]
 e_cv = 0.3
 angle_deg = [20.0, 2.0, 40.0]
 angle_sd_deg = 30.0
+e_angle_correlation = -0.6
 [distributions.ejecta]
 count = "negative_binomial"
 count_shape = 6.0
@@ -231,6 +232,7 @@ TEST(Event, TheSameSeedGivesTheSameEventsAndBatchesEqualScalarCalls) {
     ASSERT_EQ(ev.rebound_velocity.x, batch.rebound_vx[i]) << i;
     ASSERT_EQ(ev.rebound_velocity.z, batch.rebound_vz[i]) << i;
     ASSERT_EQ(ev.ejecta.size(), batch.ejecta_count(i)) << i;
+    ASSERT_EQ(ev.energy_limited, batch.energy_limited[i] != 0) << i;
     for (std::size_t k = 0; k < ev.ejecta.size(); ++k) {
       ASSERT_EQ(ev.ejecta[k].x, batch.ejecta_vx[batch.ejecta_begin[i] + k]);
       ASSERT_EQ(ev.ejecta[k].z, batch.ejecta_vz[batch.ejecta_begin[i] + k]);
@@ -254,10 +256,10 @@ TEST(Event, MomentsOverANarrowSpeedDistributionAreThoseOfItsCentre) {
 }
 
 TEST(Event, MomentsOverASpeedDistributionMatchSampledImpacts) {
-  // Fr log-normal (median 25, log sd 0.4): draw Fr, then the event; the averaged moments are the
-  // population's, per rebound and per ejected grain.
+  // Fr log-normal (median 50, log sd 0.3, so that the energy bound rarely binds): draw Fr, then the
+  // event; the averaged moments are the population's, per rebound and per ejected grain.
   const splash::Bed bed = test_event_model().with_range_policy(splash::RangePolicy::extrapolate).bed(0.0, 0.0);
-  const splash::LogNormal speeds{std::log(25.0), 0.4};
+  const splash::LogNormal speeds{std::log(50.0), 0.3};
   const double theta = 15.0 * deg;
   const splash::EventMoments m = bed.moments(speeds, theta);
   splash::Generator g(9);
@@ -274,10 +276,11 @@ TEST(Event, MomentsOverASpeedDistributionMatchSampledImpacts) {
 }
 
 TEST(Event, UncorrelatedSpeedsHaveTheLogNormalsClosedForm) {
-  // With rho = 0 the speed is log-normal: E[v] = exp(mu + sigma^2 / 2), and a normal-incidence rebound
-  // angle centred on 90 deg has E[cos] = 0 by symmetry.
+  // With rho = 0 the speed is log-normal: E[v] = exp(mu + sigma^2 / 2), and a rebound angle centred on
+  // 90 deg and independent of e has E[cos] = 0 by symmetry.
   std::string text = test_model;
   text.replace(text.find("-0.4"), 4, "0.0");
+  text.replace(text.find("e_angle_correlation = -0.6"), 26, "e_angle_correlation = 0.0");
   text.replace(text.find("angle_deg = [20.0, 2.0, 40.0]"), 29, "angle_deg = [90.0, 0.0, 0.0]");
   const splash::Bed bed = splash::Model::from_toml(text, "uncorrelated.toml").bed(0.0, 0.0);
   const double fr = 30.0, theta = 30.0 * deg;
@@ -318,7 +321,8 @@ TEST(Event, ModelFilesWithBrokenDistributionsAreRefused) {
     const char* message;
   };
   const Case cases[] = {
-      {"angle_sd_deg = 30.0\n[distributions.ejecta]", "angle_sd_deg = -3.0\n[distributions.ejecta]", "angle_sd_deg"},
+      {"angle_sd_deg = 30.0\ne_angle", "angle_sd_deg = -3.0\ne_angle", "angle_sd_deg"},
+      {"e_angle_correlation = -0.6", "", "e_angle_correlation"},
       {"probability_logit = [-4.0, 2.5, -1.5]", "probability_logit = [-4.0, 2.5]", "three or four numbers"},
       {"count = \"negative_binomial\"", "count = \"geometric\"", "unknown count family"},
       {"speed_angle_correlation = -0.4", "speed_angle_correlation = 1.0", "in (-1, 1)"},

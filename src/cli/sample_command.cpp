@@ -1,0 +1,128 @@
+// `splash sample`: splash events drawn from a model's distributions, as CSV. Events are drawn in
+// batches (the same draws as one at a time) and written as they come, so N may exceed memory.
+#include "commands.hpp"
+#include "impact_options.hpp"
+
+#include "../validate.hpp"  // format_number: the shortest text that reads back to the same double
+
+#include <splash/splash.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace splash::cli {
+namespace {
+
+struct SampleOptions {
+  ImpactOptions impact;
+  std::int64_t events = 1;
+  std::uint64_t seed = 1;
+  std::string output;  // events CSV; empty: stdout
+  std::string ejecta;  // ejecta CSV; empty: not written
+};
+
+constexpr std::size_t batch_size = 65536;
+
+/// An output file, or stdout for an empty path; errors name the path.
+class Output {
+ public:
+  explicit Output(const std::string& path) : path_(path) {
+    if (!path.empty()) {
+      file_.open(path, std::ios::binary);
+      if (!file_) throw Error("cannot write '" + path + "'");
+    }
+  }
+  std::ostream& stream() { return path_.empty() ? std::cout : file_; }
+  void close() {
+    stream().flush();
+    if (!stream()) throw Error("writing '" + (path_.empty() ? std::string("stdout") : path_) + "' failed");
+  }
+
+ private:
+  std::string path_;
+  std::ofstream file_;
+};
+
+std::string num(double x) { return detail::format_number(x); }
+
+void run_sample(const SampleOptions& o) {
+  if (o.events < 1) throw Error("-n " + std::to_string(o.events) + ": the number of events must be >= 1");
+  const Model model = load_model(o.impact);
+  const std::vector<double> frs = froude_numbers(o.impact);
+  const std::vector<double> thetas = angles_in_degrees(o.impact);
+  const std::vector<double> cos = cohesion_numbers(o.impact);
+  const std::vector<double> omegas = liquid_contents(o.impact);
+
+  Output events(o.output);
+  std::unique_ptr<Output> ejecta = o.ejecta.empty() ? nullptr : std::make_unique<Output>(o.ejecta);
+  bool headers = false;  // written after the first draw, so that a model that cannot sample writes nothing
+
+  Generator g(o.seed);
+  EventBatch batch;
+  std::vector<double> fr_batch, theta_batch;
+  std::int64_t id = 0;
+  for (double co : cos) {
+    for (double omega : omegas) {
+      const Bed bed = model.bed(co, omega);
+      for (double theta_deg : thetas) {
+        for (double fr : frs) {
+          const std::string impact = num(fr) + "," + num(theta_deg) + "," + num(co) + "," + num(omega) + ",";
+          for (std::int64_t done = 0; done < o.events;) {
+            const auto n = static_cast<std::size_t>(std::min<std::int64_t>(batch_size, o.events - done));
+            fr_batch.assign(n, fr);
+            theta_batch.assign(n, radians(theta_deg));
+            bed.sample(n, fr_batch.data(), theta_batch.data(), g, batch);
+            if (!headers) {
+              events.stream() << "event,Fr,theta_deg,Co,Omega,rebound,e,rebound_vx,rebound_vz,rebound_angle_deg,n_ej,"
+                                 "energy_limited\n";
+              if (ejecta) ejecta->stream() << "event,vx,vz,speed,angle_deg\n";
+              headers = true;
+            }
+            for (std::size_t i = 0; i < n; ++i, ++id) {
+              const bool rebound = batch.rebound[i] != 0;
+              const double vx = batch.rebound_vx[i], vz = batch.rebound_vz[i];
+              events.stream() << id << ',' << impact << (rebound ? 1 : 0) << ',' << num(rebound ? std::hypot(vx, vz) / fr : 0.0)
+                              << ',' << num(vx) << ',' << num(vz) << ','
+                              << num(rebound ? degrees(std::atan2(vz, vx)) : 0.0) << ',' << batch.ejecta_count(i) << ','
+                              << static_cast<int>(batch.energy_limited[i]) << '\n';
+              if (ejecta) {
+                for (auto k = batch.ejecta_begin[i]; k < batch.ejecta_begin[i + 1]; ++k) {
+                  const double ex = batch.ejecta_vx[k], ez = batch.ejecta_vz[k];
+                  ejecta->stream() << id << ',' << num(ex) << ',' << num(ez) << ',' << num(std::hypot(ex, ez)) << ','
+                                   << num(degrees(std::atan2(ez, ex))) << '\n';
+                }
+              }
+            }
+            done += static_cast<std::int64_t>(n);
+          }
+        }
+      }
+    }
+  }
+  events.close();
+  if (ejecta) ejecta->close();
+}
+
+}  // namespace
+
+void add_sample_command(CLI::App& app) {
+  auto options = std::make_shared<SampleOptions>();
+  CLI::App* sample = app.add_subcommand("sample", "Draw splash events (rebound and ejecta) from a model's distributions");
+  sample->footer(
+      "Velocities are in units of sqrt(g d), x along the impact's horizontal motion, z up; angles in degrees\n"
+      "from the horizontal (above 90: thrown backwards). N events per combination of the impact flags.\n"
+      "The same --seed gives the same events on every machine.\n"
+      "Example: splash sample -n 1000 --seed 7 --fr 40 --theta 12 --ejecta ejecta.csv > events.csv");
+  add_impact_options(*sample, options->impact);
+  sample->add_option("-n,--events", options->events, "Events per impact")->capture_default_str();
+  sample->add_option("--seed", options->seed, "Seed of the generator (xoshiro256**)")->capture_default_str();
+  sample->add_option("-o,--output", options->output, "Events CSV (default: standard output)");
+  sample->add_option("--ejecta", options->ejecta, "Ejecta CSV, one row per ejected grain (default: not written)");
+  sample->callback([options] { run_sample(*options); });
+}
+
+}  // namespace splash::cli
