@@ -35,6 +35,7 @@ add_library(splash_objects OBJECT
   model_file.cpp
   model.cpp
   c_api.cpp
+  c_api_sampling.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp")
 target_include_directories(splash_objects
   PUBLIC

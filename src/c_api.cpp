@@ -1,92 +1,24 @@
 // The C boundary: every C++ exception becomes a status code and a per-thread message, and every call
 // runs under a floating-point guard so that hosts with FP traps enabled never receive a signal.
-#include <splash/splash.h>
+#include "c_api_support.hpp"
 
-#include <splash/errors.hpp>
-#include <splash/model.hpp>
 #include <splash/units.hpp>
 #include <splash/version.hpp>
 
-#include <cfenv>
 #include <algorithm>
 #include <cstring>
-#include <exception>
-#include <new>
 #include <string>
 
-struct splash_model {
-  splash::Model model;
-};
-
-struct splash_bed {
-  splash::Bed bed;
-};
+namespace splash::c_api {
+thread_local std::string last_error;
+}  // namespace splash::c_api
 
 namespace {
 
-thread_local std::string last_error;
-
-/// Masks FP traps for the duration of a call, then restores the caller's environment (flags raised
-/// inside the library are discarded with it).
-class FloatingPointGuard {
- public:
-  FloatingPointGuard() { std::feholdexcept(&saved_); }
-  ~FloatingPointGuard() { std::fesetenv(&saved_); }
-  FloatingPointGuard(const FloatingPointGuard&) = delete;
-  FloatingPointGuard& operator=(const FloatingPointGuard&) = delete;
-
- private:
-  std::fenv_t saved_{};
-};
-
-struct NullArgument {
-  const char* name;
-};
-
-template <typename T>
-T& require(T* pointer, const char* name) {
-  if (!pointer) throw NullArgument{name};
-  return *pointer;
-}
-
-void require_count(int64_t n) {
-  if (n < 0) throw splash::Error("n = " + std::to_string(n) + " is invalid: an array length must be >= 0");
-}
-
-/// Runs `body`, translating its outcome into a status.
-template <typename Body>
-int32_t guarded(Body&& body) {
-  FloatingPointGuard guard;
-  last_error.clear();
-  try {
-    body();
-    return SPLASH_OK;
-  } catch (const NullArgument& e) {
-    last_error = std::string(e.name) + " is a null pointer";
-    return SPLASH_ERROR_INVALID_ARGUMENT;
-  } catch (const splash::ModelFileError& e) {
-    last_error = e.what();
-    return SPLASH_ERROR_MODEL_FILE;
-  } catch (const splash::OutOfRangeError& e) {
-    last_error = e.what();
-    return SPLASH_ERROR_OUT_OF_RANGE;
-  } catch (const splash::UnknownModelError& e) {
-    last_error = e.what();
-    return SPLASH_ERROR_UNKNOWN_MODEL;
-  } catch (const splash::Error& e) {
-    last_error = e.what();
-    return SPLASH_ERROR_INVALID_ARGUMENT;
-  } catch (const std::bad_alloc&) {
-    last_error = "out of memory";
-    return SPLASH_ERROR_INTERNAL;
-  } catch (const std::exception& e) {
-    last_error = std::string("internal error: ") + e.what();
-    return SPLASH_ERROR_INTERNAL;
-  } catch (...) {
-    last_error = "internal error: unknown exception";
-    return SPLASH_ERROR_INTERNAL;
-  }
-}
+using splash::c_api::guarded;
+using splash::c_api::last_error;
+using splash::c_api::require;
+using splash::c_api::require_count;
 
 int32_t copy_string(const std::string& text, char* buf, int32_t size, int32_t* length) {
   if (length) *length = static_cast<int32_t>(text.size());

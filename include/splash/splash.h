@@ -42,7 +42,7 @@ extern "C" {
 #define SPLASH_ERROR_OUT_OF_RANGE 2     /* outside the model's calibrated range, policy "error" */
 #define SPLASH_ERROR_MODEL_FILE 3       /* model file unreadable, not TOML, or not the schema */
 #define SPLASH_ERROR_UNKNOWN_MODEL 4    /* no built-in model of that name */
-#define SPLASH_ERROR_BUFFER_TOO_SMALL 5 /* a string output was truncated; *length gives the size needed */
+#define SPLASH_ERROR_BUFFER_TOO_SMALL 5 /* an output too small: a string truncated (*length gives the size needed) or ejecta arrays (*ejecta_total) */
 #define SPLASH_ERROR_INTERNAL 6         /* a bug: please report it with the message */
 
 /* Policy for inputs outside a model's calibrated range (impossible inputs are always errors). */
@@ -110,6 +110,59 @@ SPLASH_C_API int32_t splash_bed_ejecta_mean(const splash_bed* bed, double fr, do
 /* N_ej over n impacts on the bed: the hot loop of a host code. */
 SPLASH_C_API int32_t splash_bed_ejecta_mean_n(const splash_bed* bed, int64_t n, const double* fr,
                                               const double* theta, double* n_ej);
+
+/* ---- Splash events (include/splash/event.hpp; docs/distributions.md) --------------------------------
+ * Velocities are in units of sqrt(g d): x along the impact's horizontal motion, z up. Models without
+ * distributions (splash_model_has_distributions gives 0) return SPLASH_ERROR_INVALID_ARGUMENT. */
+
+/* A random generator (xoshiro256**, seeded through splitmix64): the same seed gives the same events on
+ * every platform. Not thread-safe: give each thread its own (open with different seeds, or split). */
+typedef struct splash_generator splash_generator;
+SPLASH_C_API int32_t splash_generator_open(uint64_t seed, splash_generator** generator);
+SPLASH_C_API int32_t splash_generator_free(splash_generator* generator);
+/* A generator for another stream, seeded from this one's next draw (this one advances). */
+SPLASH_C_API int32_t splash_generator_split(splash_generator* generator, splash_generator** stream);
+
+/* Whether the model has distributions, i.e. can sample (1) or gives means only (0). */
+SPLASH_C_API int32_t splash_model_has_distributions(const splash_model* model, int32_t* has);
+
+/* n events on the bed, drawn in order with `generator` (so the same as n calls with n = 1).
+ * Per event i: rebound[i] 0 or 1, rebound_vx/vz[i] (0 without a rebound), ejecta_count[i]; the ejecta
+ * of all events follow one another in ejecta_vx/vz (event 0's first). energy_limited[i] (may be null)
+ * is 1 where the energy bound changed the event. The ejecta arrays hold ejecta_capacity values; if
+ * the events have more ejecta, the call returns SPLASH_ERROR_BUFFER_TOO_SMALL with *ejecta_total the
+ * number needed and the generator NOT advanced, so a second call with larger arrays gives the same
+ * events. Otherwise *ejecta_total is the number written. */
+SPLASH_C_API int32_t splash_bed_sample_n(const splash_bed* bed, splash_generator* generator, int64_t n,
+                                         const double* fr, const double* theta, int8_t* rebound, double* rebound_vx,
+                                         double* rebound_vz, int32_t* ejecta_count, int8_t* energy_limited,
+                                         int64_t ejecta_capacity, double* ejecta_vx, double* ejecta_vz,
+                                         int64_t* ejecta_total);
+
+/* Means and variances of the event of one impact (see splash::EventMoments): rebound quantities per
+ * rebound, ejection quantities per ejected grain; angles in radians; momenta in m sqrt(g d). */
+typedef struct splash_moments {
+  double rebound_probability;
+  double e_mean, e_var;
+  double rebound_angle_mean, rebound_angle_var;
+  double rebound_vx_mean, rebound_vx_var, rebound_vz_mean, rebound_vz_var;
+  double ejecta_count_mean, ejecta_count_var;
+  double ejection_speed_mean, ejection_speed_var;
+  double ejection_angle_mean, ejection_angle_var;
+  double ejection_vx_mean, ejection_vx_var, ejection_vz_mean, ejection_vz_var;
+  double ejecta_vz_flux; /* E[N] E[v_z] */
+  double energy_ratio;   /* E[kinetic energy out] / kinetic energy in */
+  double momentum_in_x, momentum_in_z, momentum_out_x, momentum_out_z;
+} splash_moments;
+SPLASH_C_API int32_t splash_bed_moments(const splash_bed* bed, double fr, double theta, splash_moments* out);
+
+/* Distributions of impact Froude numbers for splash_bed_moments_over. */
+#define SPLASH_SPEEDS_LOGNORMAL 0        /* a = mu, b = sigma of ln Fr */
+#define SPLASH_SPEEDS_TRUNCATED_NORMAL 1 /* a = mu, b = sigma, truncated to Fr >= 0 */
+#define SPLASH_SPEEDS_EXPONENTIAL 2      /* a = the mean (b unused) */
+/* The moments averaged over impacts at angle theta whose Froude numbers follow the family. */
+SPLASH_C_API int32_t splash_bed_moments_over(const splash_bed* bed, int32_t family, double a, double b, double theta,
+                                             splash_moments* out);
 
 /* Dimensional helpers (SI in, dimensionless out): Fr = V / sqrt(g d); Co = 6 Gamma / (rho_p d^2 g). */
 SPLASH_C_API int32_t splash_froude_number(double speed_m_s, double diameter_m, double gravity_m_s2, double* fr);

@@ -156,6 +156,72 @@ static void test_builtin_list_and_units(void) {
   CHECK(strlen(splash_version()) > 0);
 }
 
+/* Splash events: reproducible for a seed, a too-small buffer leaves the generator untouched, every
+ * event within the energy bound, and the mean count of the moments equal to Eq. 10's N_ej. */
+static void test_sampling(void) {
+  splash_model* m = NULL;
+  splash_bed* bed = NULL;
+  splash_generator *g1 = NULL, *g2 = NULL;
+  CHECK(splash_model_open("dem2d-dry", SPLASH_RANGE_ERROR, &m) == SPLASH_OK);
+  int32_t has = -1;
+  CHECK(splash_model_has_distributions(m, &has) == SPLASH_OK && has == 1);
+  CHECK(splash_bed_open(m, 0.0, 0.0, &bed) == SPLASH_OK);
+  CHECK(splash_generator_open(42, &g1) == SPLASH_OK && splash_generator_open(42, &g2) == SPLASH_OK);
+  enum { n = 200, capacity = 20000 };
+  double fr[n], th[n], vx[n], vz[n], vx2[n], vz2[n];
+  int8_t reb[n], reb2[n], lim[n];
+  int32_t count[n], count2[n];
+  static double ex[capacity], ez[capacity], ex2[capacity], ez2[capacity];
+  for (int i = 0; i < n; ++i) {
+    fr[i] = 20.0 + 0.3 * i;
+    th[i] = (10.0 + i % 80) * deg;
+  }
+  int64_t total = -1, total2 = -1;
+  CHECK(splash_bed_sample_n(bed, g1, n, fr, th, reb, vx, vz, count, lim, 10, ex, ez, &total) ==
+        SPLASH_ERROR_BUFFER_TOO_SMALL);
+  CHECK(total > 10 && strstr(last_error(), "too small") != NULL);
+  CHECK(splash_bed_sample_n(bed, g1, n, fr, th, reb, vx, vz, count, lim, capacity, ex, ez, &total) == SPLASH_OK);
+  CHECK(splash_bed_sample_n(bed, g2, n, fr, th, reb2, vx2, vz2, count2, NULL, capacity, ex2, ez2, &total2) == SPLASH_OK);
+  CHECK(total == total2 && memcmp(ex, ex2, sizeof(double) * (size_t)total) == 0);
+  CHECK(memcmp(vz, vz2, sizeof vz) == 0 && memcmp(count, count2, sizeof count) == 0 && memcmp(reb, reb2, sizeof reb) == 0);
+  int64_t k = 0, sum = 0, bounded = 1;
+  for (int i = 0; i < n; ++i) {
+    double energy = vx[i] * vx[i] + vz[i] * vz[i];
+    for (int j = 0; j < count[i]; ++j, ++k) energy += ex[k] * ex[k] + ez[k] * ez[k];
+    bounded &= energy <= fr[i] * fr[i] * (1.0 + 1e-12);
+    sum += count[i];
+  }
+  CHECK(bounded && sum == total);
+
+  splash_moments mo;
+  splash_ejecta_result ej;
+  CHECK(splash_bed_moments(bed, 40.0, 30 * deg, &mo) == SPLASH_OK);
+  CHECK(splash_bed_ejecta_mean(bed, 40.0, 30 * deg, &ej) == SPLASH_OK);
+  CHECK_NEAR(mo.ejecta_count_mean, ej.n_ej, 1e-12 * ej.n_ej);
+  CHECK(mo.energy_ratio > 0.0 && mo.energy_ratio < 1.0);
+  CHECK(splash_bed_moments_over(bed, SPLASH_SPEEDS_LOGNORMAL, 3.4, 0.3, 30 * deg, &mo) == SPLASH_OK);
+  CHECK(splash_bed_moments_over(bed, 7, 3.4, 0.3, 30 * deg, &mo) == SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(last_error(), "family = 7") != NULL);
+
+  splash_model* means_only = NULL;
+  splash_bed* plain = NULL;
+  CHECK(splash_model_open("beladjine2007", SPLASH_RANGE_EXTRAPOLATE, &means_only) == SPLASH_OK);
+  CHECK(splash_model_has_distributions(means_only, &has) == SPLASH_OK && has == 0);
+  CHECK(splash_bed_open(means_only, 0.0, 0.0, &plain) == SPLASH_OK);
+  CHECK(splash_bed_sample_n(plain, g1, n, fr, th, reb, vx, vz, count, lim, capacity, ex, ez, &total) ==
+        SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(last_error(), "gives means only") != NULL);
+  splash_generator* stream = NULL;
+  CHECK(splash_generator_split(g1, &stream) == SPLASH_OK && stream != NULL);
+  splash_generator_free(stream);
+  splash_bed_free(plain);
+  splash_model_free(means_only);
+  splash_generator_free(g1);
+  splash_generator_free(g2);
+  splash_bed_free(bed);
+  splash_model_free(m);
+}
+
 /* A Fortran host built with -ffpe-trap=invalid,zero,overflow: bad input must come back as a status. */
 static void test_floating_point_guard(void) {
   feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
@@ -180,6 +246,7 @@ int main(int argc, char** argv) {
   test_error_paths(argv[1]);
   test_builtin_list_and_units();
   test_floating_point_guard();
+  test_sampling();
   printf("%d passed, %d failed\n", checks - failures, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -1,0 +1,134 @@
+// The C boundary of the splash events: generators, batched sampling with a caller's buffers, moments.
+#include "c_api_support.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+namespace {
+
+using splash::c_api::guarded;
+using splash::c_api::require;
+using splash::c_api::require_count;
+
+void to_c(const splash::Moment& m, double& mean, double& var) {
+  mean = m.mean;
+  var = m.variance;
+}
+
+void to_c(const splash::EventMoments& m, splash_moments& out) {
+  out.rebound_probability = m.rebound_probability;
+  to_c(m.e, out.e_mean, out.e_var);
+  to_c(m.rebound_angle, out.rebound_angle_mean, out.rebound_angle_var);
+  to_c(m.rebound_vx, out.rebound_vx_mean, out.rebound_vx_var);
+  to_c(m.rebound_vz, out.rebound_vz_mean, out.rebound_vz_var);
+  to_c(m.ejecta_count, out.ejecta_count_mean, out.ejecta_count_var);
+  to_c(m.ejection_speed, out.ejection_speed_mean, out.ejection_speed_var);
+  to_c(m.ejection_angle, out.ejection_angle_mean, out.ejection_angle_var);
+  to_c(m.ejection_vx, out.ejection_vx_mean, out.ejection_vx_var);
+  to_c(m.ejection_vz, out.ejection_vz_mean, out.ejection_vz_var);
+  out.ejecta_vz_flux = m.ejecta_vz_flux;
+  out.energy_ratio = m.energy_ratio;
+  out.momentum_in_x = m.momentum_in.x;
+  out.momentum_in_z = m.momentum_in.z;
+  out.momentum_out_x = m.momentum_out.x;
+  out.momentum_out_z = m.momentum_out.z;
+}
+
+splash::ImpactSpeeds to_speeds(int32_t family, double a, double b) {
+  switch (family) {
+    case SPLASH_SPEEDS_LOGNORMAL: return splash::LogNormal{a, b};
+    case SPLASH_SPEEDS_TRUNCATED_NORMAL: return splash::TruncatedNormal{a, b, 0.0, std::numeric_limits<double>::infinity()};
+    case SPLASH_SPEEDS_EXPONENTIAL: return splash::Exponential{a};
+    default:
+      throw splash::Error("family = " + std::to_string(family) +
+                          " is invalid: use SPLASH_SPEEDS_LOGNORMAL (0), SPLASH_SPEEDS_TRUNCATED_NORMAL (1) or "
+                          "SPLASH_SPEEDS_EXPONENTIAL (2)");
+  }
+}
+
+}  // namespace
+
+extern "C" {
+
+int32_t splash_generator_open(uint64_t seed, splash_generator** generator) {
+  return guarded([&] {
+    splash_generator*& out = require(generator, "generator");
+    out = nullptr;
+    out = new splash_generator{splash::Generator(seed)};
+  });
+}
+
+int32_t splash_generator_free(splash_generator* generator) {
+  delete generator;
+  return SPLASH_OK;
+}
+
+int32_t splash_generator_split(splash_generator* generator, splash_generator** stream) {
+  return guarded([&] {
+    splash_generator*& out = require(stream, "stream");
+    out = nullptr;
+    out = new splash_generator{require(generator, "generator").generator.split()};
+  });
+}
+
+int32_t splash_model_has_distributions(const splash_model* model, int32_t* has) {
+  return guarded([&] { require(has, "has") = require(model, "model").model.event_laws() ? 1 : 0; });
+}
+
+int32_t splash_bed_sample_n(const splash_bed* bed, splash_generator* generator, int64_t n, const double* fr,
+                            const double* theta, int8_t* rebound, double* rebound_vx, double* rebound_vz,
+                            int32_t* ejecta_count, int8_t* energy_limited, int64_t ejecta_capacity, double* ejecta_vx,
+                            double* ejecta_vz, int64_t* ejecta_total) {
+  return guarded([&]() -> void {
+    const splash_bed& b = require(bed, "bed");
+    splash::Generator& g = require(generator, "generator").generator;
+    int64_t& total = require(ejecta_total, "ejecta_total");
+    require_count(n);
+    if (ejecta_capacity < 0) {
+      throw splash::Error("ejecta_capacity = " + std::to_string(ejecta_capacity) + " is invalid: must be >= 0");
+    }
+    total = 0;
+    if (n == 0) return;
+    // Drawn with a copy of the generator into this thread's batch, committed only if the caller's
+    // arrays hold the result: a retry with larger arrays gives the same events.
+    thread_local splash::EventBatch batch;
+    splash::Generator trial = g;
+    b.bed.sample(static_cast<std::size_t>(n), &require(fr, "fr"), &require(theta, "theta"), trial, batch);
+    total = static_cast<int64_t>(batch.ejecta_vx.size());
+    if (total > ejecta_capacity) {
+      splash::c_api::last_error = "ejecta_capacity = " + std::to_string(ejecta_capacity) + " is too small: these " +
+                                  std::to_string(n) + " events have " + std::to_string(total) + " ejecta";
+      throw splash::c_api::BufferTooSmall{};
+    }
+    require(rebound, "rebound");
+    require(rebound_vx, "rebound_vx");
+    require(rebound_vz, "rebound_vz");
+    require(ejecta_count, "ejecta_count");
+    if (total > 0) {
+      require(ejecta_vx, "ejecta_vx");
+      require(ejecta_vz, "ejecta_vz");
+    }
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      rebound[i] = static_cast<int8_t>(batch.rebound[i]);
+      rebound_vx[i] = batch.rebound_vx[i];
+      rebound_vz[i] = batch.rebound_vz[i];
+      ejecta_count[i] = static_cast<int32_t>(batch.ejecta_count(i));
+      if (energy_limited) energy_limited[i] = static_cast<int8_t>(batch.energy_limited[i]);
+    }
+    std::copy(batch.ejecta_vx.begin(), batch.ejecta_vx.end(), ejecta_vx);
+    std::copy(batch.ejecta_vz.begin(), batch.ejecta_vz.end(), ejecta_vz);
+    g = trial;
+  });
+}
+
+int32_t splash_bed_moments(const splash_bed* bed, double fr, double theta, splash_moments* out) {
+  return guarded([&] { to_c(require(bed, "bed").bed.moments(fr, theta), require(out, "out")); });
+}
+
+int32_t splash_bed_moments_over(const splash_bed* bed, int32_t family, double a, double b, double theta,
+                                splash_moments* out) {
+  return guarded([&] { to_c(require(bed, "bed").bed.moments(to_speeds(family, a, b), theta), require(out, "out")); });
+}
+
+}  // extern "C"
