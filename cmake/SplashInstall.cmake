@@ -35,8 +35,10 @@ if(SPLASH_FORTRAN)
           LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
           ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   install(FILES "${PROJECT_BINARY_DIR}/src/fortran/modules/splash.mod"
+                "${PROJECT_BINARY_DIR}/src/fortran/modules/splash_events.mod"
           DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/splash/fortran")
-  install(FILES "${PROJECT_SOURCE_DIR}/src/fortran/splash.f90" DESTINATION "${CMAKE_INSTALL_DATADIR}/splash/fortran")
+  install(FILES "${PROJECT_SOURCE_DIR}/src/fortran/splash.f90" "${PROJECT_SOURCE_DIR}/src/fortran/splash_events.f90"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/splash/fortran")
   configure_file("${PROJECT_SOURCE_DIR}/cmake/splash-fortran.pc.in" "${PROJECT_BINARY_DIR}/splash-fortran.pc" @ONLY)
   install(FILES "${PROJECT_BINARY_DIR}/splash-fortran.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
 endif()

@@ -1,7 +1,8 @@
-# The Fortran module `splash` (splash.f90, over the C API) as a small library libsplash_fortran. Its
-# .mod file is compiler-specific: it is installed for the compiler that built it, and the source beside
-# it so that a host with another Fortran compiler can compile the module itself.
-add_library(splash_fortran SHARED splash.f90)
+# The Fortran modules `splash` (splash.f90: models, means) and `splash_events` (splash_events.f90:
+# generators, sampling, moments), over the C API, as a small library libsplash_fortran. Their
+# .mod files are compiler-specific: they are installed for the compiler that built them, and the sources beside
+# them so that a host with another Fortran compiler can compile the modules itself.
+add_library(splash_fortran SHARED splash.f90 splash_events.f90)
 set_target_properties(splash_fortran PROPERTIES
   Fortran_MODULE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/modules"
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

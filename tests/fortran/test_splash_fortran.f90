@@ -1,9 +1,12 @@
 ! The Fortran module (src/fortran/splash.f90) as a host code uses it, built with
 ! -ffpe-trap=invalid,zero,overflow: the paper's laws (Eqs. 8-11, 22-23) at known points, batched calls
-! equal to scalar ones, and bad input returning an error status with a message instead of a trap.
+! equal to scalar ones, and bad input returning an error status with a message instead of a trap; and
+! the splash events (module splash_events): the same seed the same events, every event within the
+! energy bound, the moments' mean count equal to Eq. 10's N_ej.
 program test_splash_fortran
   use, intrinsic :: iso_c_binding, only: c_double
   use splash
+  use splash_events
   implicit none
   type(splash_model_t) :: model, missing
   type(splash_bed_t) :: bed
@@ -71,6 +74,7 @@ program test_splash_fortran
   call splash_close(model)
   call splash_close(model)  ! closing twice is harmless
   deallocate (name)         ! main-program variables live to the end: free it for LeakSanitizer
+  call check_events()
   if (failures > 0) then
     print '(i0, a)', failures, " failed"
     error stop 1
@@ -78,6 +82,65 @@ program test_splash_fortran
   print '(a)', "all Fortran checks passed"
 
 contains
+
+  subroutine check_events()
+    use, intrinsic :: iso_c_binding, only: c_int32_t, c_int64_t
+    integer, parameter :: n = 200
+    type(splash_model_t) :: dry, means_only
+    type(splash_bed_t) :: dry_bed, plain_bed
+    type(splash_generator_t) :: g1, g2, stream
+    type(splash_moments_t) :: m
+    real(c_double) :: frs(n), thetas(n), vx(n), vz(n), vx2(n), vz2(n), energy, n_mean
+    real(c_double), allocatable :: ex(:), ez(:), ex2(:), ez2(:)
+    logical :: reb(n), reb2(n), has, bounded
+    integer(c_int32_t) :: counts(n), counts2(n)
+    integer :: j, k, first
+    call check(splash_open(dry, "dem2d-dry", SPLASH_RANGE_ERROR) == SPLASH_OK, "open dem2d-dry")
+    call check(splash_has_distributions(dry, has) == SPLASH_OK .and. has, "dem2d-dry has distributions")
+    call check(splash_bed_open(dry_bed, dry, 0.0_c_double, 0.0_c_double) == SPLASH_OK, "open the dry bed")
+    call check(splash_generator_open(g1, 42_c_int64_t) == SPLASH_OK, "open a generator")
+    call check(splash_generator_open(g2, 42_c_int64_t) == SPLASH_OK, "open a second generator")
+    do j = 1, n
+      frs(j) = 20 + 0.3_c_double * j
+      thetas(j) = (10 + mod(j, 80)) * pi / 180
+    end do
+    call check(splash_bed_sample(dry_bed, g1, frs, thetas, reb, vx, vz, counts, ex, ez) == SPLASH_OK, "sample")
+    call check(splash_bed_sample(dry_bed, g2, frs, thetas, reb2, vx2, vz2, counts2, ex2, ez2) == SPLASH_OK, "sample again")
+    call check(all(reb .eqv. reb2) .and. all(vz == vz2) .and. all(counts == counts2), "the same seed, the same events")
+    call check(size(ex) == sum(counts) .and. size(ex) == size(ex2), "one velocity per ejectum")
+    call check(all(ex == ex2) .and. all(ez == ez2), "the same ejecta")
+    bounded = .true.
+    first = 1
+    do j = 1, n
+      energy = vx(j)**2 + vz(j)**2
+      do k = first, first + counts(j) - 1
+        energy = energy + ex(k)**2 + ez(k)**2
+      end do
+      first = first + counts(j)
+      bounded = bounded .and. energy <= frs(j)**2 * (1 + 1e-12_c_double)
+    end do
+    call check(bounded, "no event carries more energy than its impact")
+    call check(splash_bed_moments(dry_bed, 40.0_c_double, pi / 6, m) == SPLASH_OK, "moments")
+    call check(splash_bed_ejecta(dry_bed, 40.0_c_double, pi / 6, n_mean) == SPLASH_OK, "mean ejecta")
+    call check(abs(m%ejecta_count_mean - n_mean) < 1e-12_c_double * n_mean, "moments' count = Eq. 10's N_ej")
+    call check(splash_bed_moments_over(dry_bed, SPLASH_SPEEDS_EXPONENTIAL, 30.0_c_double, 0.0_c_double, pi / 6, m) &
+               == SPLASH_OK .and. m%energy_ratio > 0 .and. m%energy_ratio < 1, "moments over exponential speeds")
+    call check(splash_generator_split(g1, stream) == SPLASH_OK, "split a generator")
+
+    call check(splash_open(means_only, "beladjine2007", SPLASH_RANGE_EXTRAPOLATE) == SPLASH_OK, "open beladjine2007")
+    call check(splash_has_distributions(means_only, has) == SPLASH_OK .and. .not. has, "beladjine2007 gives means only")
+    call check(splash_bed_open(plain_bed, means_only, 0.0_c_double, 0.0_c_double) == SPLASH_OK, "open its bed")
+    call check(splash_bed_sample(plain_bed, g1, frs, thetas, reb, vx, vz, counts, ex, ez) &
+               == SPLASH_ERROR_INVALID_ARGUMENT, "a means-only model cannot sample")
+    call check(index(splash_error_message(), "means only") > 0, "and says so: "//splash_error_message())
+    call splash_generator_close(stream)
+    call splash_generator_close(g1)
+    call splash_generator_close(g2)
+    call splash_bed_close(plain_bed)
+    call splash_bed_close(dry_bed)
+    call splash_close(means_only)
+    call splash_close(dry)
+  end subroutine
 
   subroutine check(ok, what)
     logical, intent(in) :: ok

@@ -1,6 +1,6 @@
 """The installed Python package as a user's script uses it (issue: Hosts): the same numbers as the C++
-library to the last bit (against the installed `splash eval`), numpy broadcasting, and the library's
-messages as Python exceptions.
+library to the last bit (against the installed `splash eval`, `splash sample` and `splash moments`),
+numpy broadcasting, and the library's messages as Python exceptions.
 
     PYTHONPATH=PREFIX/lib/python3/dist-packages python3 test_splash_python.py PREFIX/bin/splash
 """
@@ -84,6 +84,61 @@ class Errors(unittest.TestCase):
         self.assertIn("dem2d-dry", splash.models())
         self.assertAlmostEqual(splash.froude_number(2.0, 2.5e-4, 9.81), 2 / math.sqrt(9.81 * 2.5e-4), places=12)
         self.assertRegex(splash.version(), r"^\d+\.\d+\.\d+")
+
+
+def cli_csv(command, *args):
+    out = subprocess.run([SPLASH_CLI, command, *args], check=True, capture_output=True, text=True).stdout
+    return list(csv.DictReader(io.StringIO(out)))
+
+
+class Events(unittest.TestCase):
+    def test_the_same_events_as_the_cli_to_the_last_bit(self):
+        # `splash sample` draws with the library's generator from the same seed: the same events.
+        import tempfile, os
+        with tempfile.TemporaryDirectory() as tmp:
+            ejecta_csv = os.path.join(tmp, "ejecta.csv")
+            rows = cli_csv("sample", "-n", "500", "--seed", "11", "--fr", "40", "--theta", "12", "--model", "dem2d-dry",
+                           "--ejecta", ejecta_csv)
+            with open(ejecta_csv) as f:
+                grains = list(csv.DictReader(f))
+        bed = splash.Model("dem2d-dry").bed(0, 0)
+        ev = bed.sample(np.full(500, 40.0), radians(12), splash.Generator(11))
+        self.assertEqual(len(ev), 500)
+        np.testing.assert_array_equal(ev.rebound, [r["rebound"] == "1" for r in rows])
+        np.testing.assert_array_equal(ev.rebound_vx, [float(r["rebound_vx"]) for r in rows])
+        np.testing.assert_array_equal(ev.rebound_vz, [float(r["rebound_vz"]) for r in rows])
+        np.testing.assert_array_equal(ev.ejecta_count, [int(r["n_ej"]) for r in rows])
+        np.testing.assert_array_equal(ev.ejecta_vx, [float(g["vx"]) for g in grains])
+        np.testing.assert_array_equal(ev.event, [int(g["event"]) for g in grains])
+
+    def test_moments_are_the_clis_and_the_mean_count_is_eq10s(self):
+        row = cli_csv("moments", "--fr", "40", "--theta", "30", "--model", "dem2d-dry", "--format", "csv")[0]
+        bed = splash.Model("dem2d-dry").bed(0, 0)
+        m = bed.moments(40.0, radians(30))
+        self.assertEqual(m["ejecta_count_mean"], float(row["N_mean"]))
+        self.assertEqual(m["e_var"], float(row["e_var"]))
+        self.assertEqual(m["ejecta_count_mean"], bed.ejecta(40.0, radians(30))[()])
+        over = bed.moments_over("lognormal", 3.4, 0.3, radians(30))
+        self.assertGreater(over["energy_ratio"], 0.0)
+        self.assertLess(over["energy_ratio"], 1.0)
+
+    def test_generators_are_reproducible_and_split_streams_differ(self):
+        bed = splash.Model("dem2d-dry").bed(0, 0)
+        a = bed.sample(np.full(100, 30.0), radians(20), splash.Generator(3))
+        b = bed.sample(np.full(100, 30.0), radians(20), splash.Generator(3))
+        np.testing.assert_array_equal(a.ejecta_vz, b.ejecta_vz)
+        g = splash.Generator(3)
+        c = bed.sample(np.full(100, 30.0), radians(20), g.split())
+        self.assertFalse(np.array_equal(a.rebound_vz, c.rebound_vz))
+
+    def test_a_model_of_means_cannot_sample(self):
+        model = splash.Model("beladjine2007")
+        self.assertFalse(model.has_distributions)
+        with self.assertRaises(splash.SplashError) as ctx:
+            model.bed(0, 0).sample(20.0, radians(10), splash.Generator())
+        self.assertIn("gives means only", str(ctx.exception))
+        with self.assertRaises(splash.SplashError):
+            splash.Model("dem2d-dry").bed(0, 0).moments_over("gamma", 3.0, 0.0, radians(10))
 
 
 if __name__ == "__main__":

@@ -11,6 +11,8 @@ in radians from the horizontal, (0, pi/2]; Co = F_c^max / (m g); Omega a mass fr
     n_ej = model.ejecta(fr=np.array([20.0, 60.0]), theta=np.radians(10), co=100, omega=0.01)
     bed = model.bed(co=100, omega=0.01)
     bed.threshold, bed.ejecta(np.linspace(20, 120, 6), np.radians(10))
+    events = bed.sample(np.full(1000, 60.0), np.radians(10), splash.Generator(seed=7))
+    events.ejecta_count.mean(), bed.moments(60.0, np.radians(10))["ejecta_count_mean"]
 
 Bad input raises splash.SplashError carrying the library's message (argument, value, valid range).
 Documented in docs/hosts/python.md.
@@ -20,87 +22,15 @@ import os
 
 import numpy as np
 
-from ._library import load_library
+from . import _events
+from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError, _POLICIES, _EjectaResult, _arrays,
+                    _bed_ejecta_n, _bed_free, _bed_open, _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one,
+                    _froude, _lib, _model_count, _model_free, _model_name, _model_name_at, _model_open, _ptr,
+                    _rebound_n, _string, _vp)
+from ._events import Events, Generator, SPEEDS
 
-__all__ = ["Model", "Bed", "SplashError", "models", "version", "froude_number", "cohesion_number",
-           "RANGE_ERROR", "RANGE_WARN_ONCE", "RANGE_EXTRAPOLATE"]
-
-# Range policies (splash.h).
-RANGE_ERROR, RANGE_WARN_ONCE, RANGE_EXTRAPOLATE = 0, 1, 2
-_POLICIES = {"error": RANGE_ERROR, "warn": RANGE_WARN_ONCE, "extrapolate": RANGE_EXTRAPOLATE}
-_STATUS_NAMES = {1: "invalid argument", 2: "out of range", 3: "model file", 4: "unknown model",
-                 5: "buffer too small", 6: "internal error"}
-
-_lib = load_library()
-_double_p = ctypes.POINTER(ctypes.c_double)
-
-
-class SplashError(ValueError):
-    """An error reported by the library: `status` is the C API's code, the message its explanation."""
-
-    def __init__(self, status, message):
-        super().__init__(message)
-        self.status = status
-
-
-class _EjectaResult(ctypes.Structure):
-    _fields_ = [("n_ej", ctypes.c_double), ("fr_c", ctypes.c_double), ("n0", ctypes.c_double),
-                ("fr_star", ctypes.c_double), ("regime", ctypes.c_int32), ("reserved", ctypes.c_int32)]
-
-
-def _declare(name, *argtypes):
-    f = getattr(_lib, name)
-    f.argtypes = list(argtypes)
-    f.restype = ctypes.c_int32
-    return f
-
-
-_i32p = ctypes.POINTER(ctypes.c_int32)
-_vp = ctypes.c_void_p
-_last_error = _declare("splash_last_error", ctypes.c_char_p, ctypes.c_int32, _i32p)
-_model_count = _declare("splash_builtin_model_count", _i32p)
-_model_name_at = _declare("splash_builtin_model_name", ctypes.c_int32, ctypes.c_char_p, ctypes.c_int32, _i32p)
-_model_open = _declare("splash_model_open", ctypes.c_char_p, ctypes.c_int32, ctypes.POINTER(_vp))
-_model_free = _declare("splash_model_free", _vp)
-_model_name = _declare("splash_model_name", _vp, ctypes.c_char_p, ctypes.c_int32, _i32p)
-_rebound_n = _declare("splash_rebound_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p)
-_ejecta_one = _declare("splash_ejecta_mean", _vp, ctypes.c_double, ctypes.c_double, ctypes.c_double, ctypes.c_double,
-                       ctypes.POINTER(_EjectaResult))
-_ejecta_n = _declare("splash_ejecta_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p, _double_p, _double_p)
-_bed_open = _declare("splash_bed_open", _vp, ctypes.c_double, ctypes.c_double, ctypes.POINTER(_vp))
-_bed_free = _declare("splash_bed_free", _vp)
-_bed_threshold = _declare("splash_bed_threshold", _vp, _double_p)
-_bed_ejecta_n = _declare("splash_bed_ejecta_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p)
-_froude = _declare("splash_froude_number", ctypes.c_double, ctypes.c_double, ctypes.c_double, _double_p)
-_cohesion = _declare("splash_cohesion_number", ctypes.c_double, ctypes.c_double, ctypes.c_double, ctypes.c_double,
-                     _double_p)
-_lib.splash_version.restype = ctypes.c_char_p
-_lib.splash_version.argtypes = []
-
-
-def _string(getter):
-    """Calls a C string getter for the length, then for the text."""
-    length = ctypes.c_int32(0)
-    getter(None, 0, ctypes.byref(length))
-    buf = ctypes.create_string_buffer(length.value + 1)
-    getter(buf, length.value + 1, ctypes.byref(length))
-    return buf.value.decode()
-
-
-def _check(status):
-    if status != 0:
-        message = _string(_last_error) or _STATUS_NAMES.get(status, "error")
-        raise SplashError(status, message)
-
-
-def _arrays(*values):
-    """Broadcasts the inputs to one shape as contiguous float64 arrays (the C API's layout)."""
-    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in values))
-    return [np.ascontiguousarray(a) for a in arrays]
-
-
-def _ptr(a):
-    return a.ctypes.data_as(_double_p)
+__all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "models", "version", "froude_number",
+           "cohesion_number", "RANGE_ERROR", "RANGE_WARN_ONCE", "RANGE_EXTRAPOLATE", "SPEEDS"]
 
 
 def version():
@@ -178,6 +108,11 @@ class Model:
         """The model bound to one bed: what depends on (Co, Omega) alone is computed once."""
         return Bed(self, co, omega)
 
+    @property
+    def has_distributions(self):
+        """Whether the model can sample events (it has [distributions]) or gives means only."""
+        return _events.has_distributions(self._handle)
+
 
 class Bed:
     """A model bound to a bed of cohesion number co and liquid content omega."""
@@ -205,3 +140,21 @@ class Bed:
         out = np.empty_like(fr)
         _check(_bed_ejecta_n(self._handle, fr.size, _ptr(fr), _ptr(theta), _ptr(out)))
         return out
+
+    def sample(self, fr, theta, generator):
+        """Splash events of impacts fr, theta (radians), broadcast, drawn in order with `generator`
+        (a splash.Generator): an Events of flat arrays. The same generator state, the same events."""
+        fr, theta = _arrays(fr, theta)
+        return _events.sample(self._handle, generator, fr.ravel(), theta.ravel())
+
+    def moments(self, fr, theta):
+        """Means and variances of the event of one impact, a dict (docs/distributions.md): rebound
+        quantities per rebound, ejection quantities per ejected grain, angles in radians."""
+        return _events.moments(self._handle, float(fr), float(theta))
+
+    def moments_over(self, speeds, a, b, theta):
+        """The moments averaged over impacts at angle theta whose Froude numbers follow `speeds`:
+        "lognormal" (a, b = mu, sigma of ln Fr), "truncated_normal" (mu, sigma, on Fr >= 0) or
+        "exponential" (a = the mean; b ignored)."""
+        return _events.moments_over(self._handle, speeds, float(a), float(b), float(theta))
+

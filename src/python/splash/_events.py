@@ -1,0 +1,122 @@
+"""Splash events over the C API: generators, batched sampling into numpy arrays, moments."""
+import ctypes
+
+import numpy as np
+
+from ._capi import SplashError, _check, _declare, _double_p, _i32p, _lib, _ptr, _vp
+
+_i8p = ctypes.POINTER(ctypes.c_int8)
+_i64p = ctypes.POINTER(ctypes.c_int64)
+BUFFER_TOO_SMALL = 5
+
+# Distributions of impact Froude numbers (splash.h).
+SPEEDS = {"lognormal": 0, "truncated_normal": 1, "exponential": 2}
+
+_MOMENT_FIELDS = ["rebound_probability", "e_mean", "e_var", "rebound_angle_mean", "rebound_angle_var",
+                  "rebound_vx_mean", "rebound_vx_var", "rebound_vz_mean", "rebound_vz_var", "ejecta_count_mean",
+                  "ejecta_count_var", "ejection_speed_mean", "ejection_speed_var", "ejection_angle_mean",
+                  "ejection_angle_var", "ejection_vx_mean", "ejection_vx_var", "ejection_vz_mean", "ejection_vz_var",
+                  "ejecta_vz_flux", "energy_ratio", "momentum_in_x", "momentum_in_z", "momentum_out_x",
+                  "momentum_out_z"]
+
+
+class _Moments(ctypes.Structure):
+    _fields_ = [(name, ctypes.c_double) for name in _MOMENT_FIELDS]
+
+
+_generator_open = _declare("splash_generator_open", ctypes.c_uint64, ctypes.POINTER(_vp))
+_generator_free = _declare("splash_generator_free", _vp)
+_generator_split = _declare("splash_generator_split", _vp, ctypes.POINTER(_vp))
+_has_distributions = _declare("splash_model_has_distributions", _vp, _i32p)
+_sample_n = _declare("splash_bed_sample_n", _vp, _vp, ctypes.c_int64, _double_p, _double_p, _i8p, _double_p, _double_p,
+                     _i32p, _i8p, ctypes.c_int64, _double_p, _double_p, _i64p)
+_moments = _declare("splash_bed_moments", _vp, ctypes.c_double, ctypes.c_double, ctypes.POINTER(_Moments))
+_moments_over = _declare("splash_bed_moments_over", _vp, ctypes.c_int32, ctypes.c_double, ctypes.c_double,
+                         ctypes.c_double, ctypes.POINTER(_Moments))
+
+
+class Generator:
+    """The library's random generator (xoshiro256**): the same seed gives the same events on every
+    platform. Give each thread its own (different seeds, or split())."""
+
+    def __init__(self, seed=1, _handle=None):
+        if _handle is None:
+            _handle = _vp()
+            _check(_generator_open(int(seed) & 0xFFFFFFFFFFFFFFFF, ctypes.byref(_handle)))
+        self._handle = _handle
+
+    def __del__(self):
+        if getattr(self, "_handle", None):
+            _generator_free(self._handle)
+            self._handle = None
+
+    def split(self):
+        """A generator for another stream, seeded from this one's next draw."""
+        handle = _vp()
+        _check(_generator_split(self._handle, ctypes.byref(handle)))
+        return Generator(_handle=handle)
+
+
+class Events:
+    """Splash events in flat arrays (velocities in sqrt(g d), x along the impact's horizontal motion,
+    z up): per event rebound (bool), rebound_vx, rebound_vz, ejecta_count, energy_limited (bool: the
+    energy bound changed the event); per ejected grain ejecta_vx, ejecta_vz and event (its event's
+    index)."""
+
+    def __init__(self, rebound, rebound_vx, rebound_vz, ejecta_count, energy_limited, ejecta_vx, ejecta_vz):
+        self.rebound = rebound
+        self.rebound_vx = rebound_vx
+        self.rebound_vz = rebound_vz
+        self.ejecta_count = ejecta_count
+        self.energy_limited = energy_limited
+        self.ejecta_vx = ejecta_vx
+        self.ejecta_vz = ejecta_vz
+        self.event = np.repeat(np.arange(ejecta_count.size), ejecta_count)
+
+    def __len__(self):
+        return self.rebound.size
+
+
+def has_distributions(model_handle):
+    flag = ctypes.c_int32(0)
+    _check(_has_distributions(model_handle, ctypes.byref(flag)))
+    return flag.value == 1
+
+
+def sample(bed_handle, generator, fr, theta):
+    if not isinstance(generator, Generator):
+        raise TypeError("generator must be a splash.Generator")
+    n = fr.size
+    rebound, limited = np.empty(n, np.int8), np.empty(n, np.int8)
+    vx, vz, count = np.empty(n), np.empty(n), np.empty(n, np.int32)
+    total = ctypes.c_int64(0)
+    capacity = 8 * n + 16
+    for _ in range(2):  # a second try with the size the first reported: the generator did not move
+        ex, ez = np.empty(capacity), np.empty(capacity)
+        status = _sample_n(bed_handle, generator._handle, n, _ptr(fr), _ptr(theta), rebound.ctypes.data_as(_i8p),
+                           _ptr(vx), _ptr(vz), count.ctypes.data_as(_i32p), limited.ctypes.data_as(_i8p), capacity,
+                           _ptr(ex), _ptr(ez), ctypes.byref(total))
+        if status != BUFFER_TOO_SMALL:
+            break
+        capacity = total.value
+    _check(status)
+    t = total.value
+    return Events(rebound.astype(bool), vx, vz, count, limited.astype(bool), ex[:t].copy(), ez[:t].copy())
+
+
+def _as_dict(m):
+    return {name: getattr(m, name) for name in _MOMENT_FIELDS}
+
+
+def moments(bed_handle, fr, theta):
+    m = _Moments()
+    _check(_moments(bed_handle, fr, theta, ctypes.byref(m)))
+    return _as_dict(m)
+
+
+def moments_over(bed_handle, speeds, a, b, theta):
+    if speeds not in SPEEDS:
+        raise SplashError(1, f"speeds {speeds!r}: expected one of {', '.join(SPEEDS)}")
+    m = _Moments()
+    _check(_moments_over(bed_handle, SPEEDS[speeds], a, b, theta, ctypes.byref(m)))
+    return _as_dict(m)
