@@ -60,7 +60,8 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
     const double angle = detail::truncated_normal(c.rebound_angle + rho * c.rebound_angle_sd * z,
                                                   c.rebound_angle_sd * std::sqrt(1.0 - rho * rho), 0.0, detail::pi, g);
     const double speed = e * fr;
-    sink.rebound(e, speed * std::cos(angle), speed * std::sin(angle));
+    const detail::SinCos direction = detail::sincos_half_turn(angle);
+    sink.rebound(e, speed * direction.cos, speed * direction.sin);
     energy -= speed * speed;
     energy_left = 1.0 - e * e;
   }
@@ -86,7 +87,8 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
     if (!fits) break;  // the energy left cannot launch another grain
     const double angle = detail::truncated_normal(c.ejection_angle + rho * c.ejection_angle_sd * z,
                                                   angle_sd_given_speed, 0.0, detail::pi, g);
-    sink.ejectum(speed * std::cos(angle), speed * std::sin(angle));
+    const detail::SinCos direction = detail::sincos_half_turn(angle);
+    sink.ejectum(speed * direction.cos, speed * direction.sin);
     energy -= speed * speed;
   }
   if (limited) sink.energy_limited();

@@ -10,24 +10,48 @@
 
 namespace splash::detail {
 
-/// sin(theta) for an impact angle theta in [0, pi/2], within 1 ulp of the correctly rounded value
-/// (tests/runtime/test_kernels.cpp checks it against std::sin). Written without calls or branches so
-/// that batched loops vectorise: libm's sin is a call per element and was the cost of a whole
-/// evaluation (docs/performance.md). Reduction: sin(theta) = cos(pi/2 - theta) above pi/4, then the
-/// Taylor series on [0, pi/4], truncated where the next term is below 1e-17.
-inline double sin_impact_angle(double theta) {
-  constexpr double pi_4 = 0.78539816339744830962;
-  constexpr double pi_2_hi = 1.5707963267948966;       // pi/2 rounded to double ...
-  constexpr double pi_2_lo = 6.123233995736766e-17;    // ... and the remainder
-  const bool upper = theta > pi_4;
-  const double x = upper ? (pi_2_hi - theta) + pi_2_lo : theta;  // the subtraction is exact (Sterbenz)
+struct SinCos {
+  double sin, cos;
+};
+
+/// sin and cos of x in [-pi/4, pi/4] by their Taylor series, truncated where the next term is below
+/// 1e-17. Written without calls or branches so that batched loops vectorise: libm's sin is a call per
+/// element and was the cost of a whole evaluation (docs/performance.md).
+inline SinCos sincos_reduced(double x) {
   const double x2 = x * x;
   const double sine = x + x * x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
                       x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800 + x2 * (-1.0 / 1307674368000)))))));
   const double cosine = 1.0 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 +
                         x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600 + x2 * (-1.0 / 87178291200 +
                         x2 * (1.0 / 20922789888000))))))));
-  return upper ? cosine : sine;
+  return {sine, cosine};
+}
+
+// pi/2 and pi rounded to double, and their remainders: a reduction a - pi/2_hi or pi_hi - a is exact
+// where it is used (Sterbenz), and adding the remainder keeps the reduced angle to its last bit.
+constexpr double pi_2_hi = 1.5707963267948966, pi_2_lo = 6.123233995736766e-17;
+constexpr double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
+
+/// sin(theta) for an impact angle theta in [0, pi/2], within 1 ulp of the correctly rounded value
+/// (tests/runtime/test_kernels.cpp checks it against libm): pi/2 - theta above pi/4.
+inline double sin_impact_angle(double theta) {
+  constexpr double pi_4 = 0.78539816339744830962;
+  const bool upper = theta > pi_4;
+  const SinCos r = sincos_reduced(upper ? (pi_2_hi - theta) + pi_2_lo : theta);
+  return upper ? r.cos : r.sin;
+}
+
+/// sin and cos of a direction above the bed, an angle in [0, pi] from the horizontal (a sampled rebound
+/// or ejectum), each reduced once to [-pi/4, pi/4]: the angle, angle - pi/2 or pi - angle.
+inline SinCos sincos_half_turn(double angle) {
+  constexpr double pi_4 = 0.78539816339744830962, three_pi_4 = 2.35619449019234492885;
+  if (angle <= pi_4) return sincos_reduced(angle);
+  if (angle <= three_pi_4) {
+    const SinCos r = sincos_reduced((angle - pi_2_hi) - pi_2_lo);
+    return {r.cos, -r.sin};
+  }
+  const SinCos r = sincos_reduced((pi_hi - angle) + pi_lo);
+  return {r.sin, -r.cos};
 }
 
 /// Eq. 8 in terms of sin(theta).

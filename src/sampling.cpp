@@ -15,8 +15,6 @@ std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 /// The ziggurat of Marsaglia and Tsang (2000) for the standard normal, 256 layers of equal area v under
 /// f(x) = exp(-x^2 / 2): layer i spans [0, x[i]] (x[0] = v / f(r) for the base with its tail, x[1] = r,
 /// x[256] = 0). Built once from these two constants; 99 % of draws cost one 64-bit draw and a compare.
@@ -125,20 +123,6 @@ using detail::standard_normal;
 Generator::Generator(std::uint64_t seed) noexcept {
   for (auto& word : s_) word = splitmix64(seed);
 }
-
-std::uint64_t Generator::next() noexcept {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
-}
-
-double Generator::uniform() noexcept { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
 
 Generator Generator::split() noexcept { return Generator(next()); }
 

@@ -19,14 +19,25 @@ namespace splash {
 class SPLASH_API Generator {
  public:
   explicit Generator(std::uint64_t seed = 1) noexcept;
-  /// The next 64 random bits.
-  std::uint64_t next() noexcept;
+  /// The next 64 random bits. (Inline: the event sampler draws some twenty per event.)
+  std::uint64_t next() noexcept {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
   /// Uniform in (0, 1): 53 random bits, never exactly 0 or 1 (so logarithms and quantiles stay finite).
-  double uniform() noexcept;
+  double uniform() noexcept { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
   /// A generator for another stream, seeded from this one's next draw: for a thread or a task.
   Generator split() noexcept;
 
  private:
+  static std::uint64_t rotl(std::uint64_t x, int k) noexcept { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4];
 };
 

@@ -8,3 +8,6 @@ target_link_libraries(bench_dem PRIVATE splash_protocol benchmark::benchmark)
 
 add_executable(bench_sampling bench_sampling.cpp)
 target_link_libraries(bench_sampling PRIVATE splash::splash benchmark::benchmark)
+
+add_executable(bench_events bench_events.cpp)
+target_link_libraries(bench_events PRIVATE splash::splash benchmark::benchmark)

@@ -27,4 +27,25 @@ TEST(Kernels, ImpactAngleSineWithinOneUlpOfLibm) {
   RecordProperty("worst_ulps", worst);
 }
 
+/// Distance in ulps of `mine` from `ref` (the ulp of ref; for ref near 0, of the value's scale `scale`).
+int ulps(double mine, double ref, double scale) {
+  const double unit = std::nextafter(std::fabs(ref) > scale ? std::fabs(ref) : scale, 2.0) -
+                      (std::fabs(ref) > scale ? std::fabs(ref) : scale);
+  return static_cast<int>(std::lround(std::fabs(mine - ref) / unit));
+}
+
+TEST(Kernels, DirectionSineAndCosineWithinTwoUlpsOfLibm) {
+  // The sampler's directions (a rebound, an ejectum) over [0, pi]: sin and cos within 2 ulp of glibc
+  // (relative, down to values of 1e-3; below, 2 ulp of 1e-3).
+  const int n = 1'000'000;
+  for (int i = 0; i <= n; ++i) {
+    const double angle = 2.0 * splash::detail::half_pi * i / n;
+    const splash::detail::SinCos sc = splash::detail::sincos_half_turn(angle);
+    ASSERT_LE(ulps(sc.sin, std::sin(angle), 1e-3), 2) << "sin, angle = " << angle;
+    ASSERT_LE(ulps(sc.cos, std::cos(angle), 1e-3), 2) << "cos, angle = " << angle;
+  }
+  EXPECT_EQ(splash::detail::sincos_half_turn(0.0).cos, 1.0);
+  EXPECT_EQ(splash::detail::sincos_half_turn(2.0 * splash::detail::half_pi).cos, -1.0);
+}
+
 }  // namespace

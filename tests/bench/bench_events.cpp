@@ -1,0 +1,60 @@
+// Splash events per second per core (issue: Distributions; target 5e6 events/s with five ejecta on
+// average): Bed::sample batched over 65,536 impacts and one at a time, on the shipped dry and moist
+// models. The impact (Fr, theta) is chosen per model so that the mean ejecta count is 5.
+#include <splash/model.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+constexpr double theta = 12.0 * 3.14159265358979323846 / 180.0;
+
+/// The Froude number at which the bed ejects `n` grains on average at `theta` (Eq. 10 inverted).
+double froude_for(const splash::Bed& bed, double n) { return bed.fr_c() + n / bed.ejecta(bed.fr_c() + 1.0, theta).n0; }
+
+void BM_EventsBatched(benchmark::State& state, const char* model, double co, double omega) {
+  const splash::Bed bed = splash::Model::builtin(model).with_range_policy(splash::RangePolicy::extrapolate).bed(co, omega);
+  const std::size_t n = 65536;
+  const std::vector<double> fr(n, froude_for(bed, 5.0)), th(n, theta);
+  splash::Generator g(1);
+  splash::EventBatch batch;
+  double ejecta = 0.0;
+  for (auto _ : state) {
+    bed.sample(n, fr.data(), th.data(), g, batch);
+    ejecta += static_cast<double>(batch.ejecta_vx.size());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+  state.counters["ejecta_per_event"] = ejecta / static_cast<double>(state.iterations() * n);
+}
+BENCHMARK_CAPTURE(BM_EventsBatched, dem2d_dry, "dem2d-dry", 0.0, 0.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EventsBatched, dem2d_moist_wet_bed, "dem2d-moist", 10.0, 0.01)->Unit(benchmark::kMillisecond);
+
+void BM_EventsOneByOne(benchmark::State& state) {
+  const splash::Bed bed = splash::Model::builtin("dem2d-dry").bed(0.0, 0.0);
+  const double fr = froude_for(bed, 5.0);
+  splash::Generator g(1);
+  for (auto _ : state) benchmark::DoNotOptimize(bed.sample(fr, theta, g));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EventsOneByOne);
+
+void BM_Moments(benchmark::State& state) {
+  const splash::Bed bed = splash::Model::builtin("dem2d-dry").bed(0.0, 0.0);
+  for (auto _ : state) benchmark::DoNotOptimize(bed.moments(40.0, theta));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Moments)->Unit(benchmark::kMicrosecond);
+
+void BM_MomentsOverSpeeds(benchmark::State& state) {
+  const splash::Bed bed = splash::Model::builtin("dem2d-dry").bed(0.0, 0.0);
+  for (auto _ : state) benchmark::DoNotOptimize(bed.moments(splash::LogNormal{std::log(30.0), 0.3}, theta));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_MomentsOverSpeeds)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
