@@ -18,7 +18,9 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
+#include <tuple>
 
 namespace {
 
@@ -55,7 +57,7 @@ void run_report_script(const char* script, const std::vector<std::string>& resul
   if (std::system(command.c_str()) != 0) {
     throw campaign::CampaignError("the report script failed (needs python3-matplotlib: scripts/setup): " + command);
   }
-  std::printf("report: %s/report.md and its figures\n", dir.c_str());
+  std::printf("report: %s (%s)\n", dir.c_str(), script);
 }
 
 /// One fit per packing of an ensemble (no bootstrap): how much of the calibration is one bed's.
@@ -187,6 +189,29 @@ void print_common_rows(const fit::Estimate& A, const fit::Estimate& B, const fit
   print_row("alpha", alpha, 0.61);
 }
 
+/// Draws, from the fitted model, ten events at every (bed, angle, Fr) point per DEM impact there, and
+/// writes them as results files into `folder`: the report sets their histograms against the DEM's.
+void write_model_sample(const std::string& folder, const std::string& model_file,
+                        const std::vector<campaign::ImpactRecord>& dem) {
+  const splash::Model model = splash::Model::from_file(model_file).with_range_policy(splash::RangePolicy::extrapolate);
+  std::map<std::tuple<double, double, double, double>, int> points;
+  for (const auto& r : dem) ++points[{r.co, r.omega, r.theta_deg, r.fr}];
+  splash::Generator g(1);
+  std::vector<campaign::ImpactRecord> sample;
+  for (const auto& [point, count] : points) {
+    const auto& [co, omega, theta_deg, fr] = point;
+    const splash::Bed bed = model.bed(co, omega);
+    for (int i = 0; i < 10 * count; ++i) {
+      campaign::ImpactRecord r = fit::record_of_event(bed.sample(fr, theta_deg * std::acos(-1.0) / 180.0, g), fr,
+                                                      theta_deg, co, omega);
+      r.id = static_cast<std::int64_t>(sample.size());
+      sample.push_back(std::move(r));
+    }
+  }
+  std::filesystem::create_directories(folder);
+  campaign::write_results(folder, std::move(sample));
+}
+
 /// The distributions of the splash event, or nothing (with the reason printed) for too few records.
 std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::ImpactRecord>& records, const fit::Estimate& A,
                                                const fit::Estimate& B, const fit::Estimate& A_z, const fit::Estimate& B_z) {
@@ -245,6 +270,10 @@ int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spe
     std::filesystem::create_directories(report_dir);
     write_dry_json(report_dir + "/fit.json", spec.name, output, f, packings);
     run_report_script("sec3_report.py", {results}, report_dir);
+    if (events) {
+      write_model_sample(report_dir + "/model-sample", output, records);
+      run_report_script("events_report.py", {results}, report_dir);
+    }
   }
   return 0;
 }
@@ -292,6 +321,10 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
     std::filesystem::create_directories(report_dir);
     write_cohesive_json(report_dir + "/fit.json", output, f);
     run_report_script("sec4_report.py", results, report_dir, checks);
+    if (events) {
+      write_model_sample(report_dir + "/model-sample", output, records);
+      run_report_script("events_report.py", results, report_dir);
+    }
   }
   return 0;
 }

@@ -288,6 +288,30 @@ void fit_counts(const std::vector<campaign::ImpactRecord>& records, EventFit& ou
 
 }  // namespace
 
+campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
+                                       double omega) {
+  campaign::ImpactRecord r;
+  r.fr = fr;
+  r.theta_deg = theta_deg;
+  r.co = co;
+  r.omega = omega;
+  r.outcome.rebound = event.rebound;
+  if (event.rebound) {
+    r.outcome.e = event.e;
+    r.outcome.e_z = event.rebound_velocity.z / (fr * sin_deg(theta_deg));
+    r.outcome.rebound_angle_deg = std::atan2(event.rebound_velocity.z, event.rebound_velocity.x) * 180.0 / pi;
+  }
+  for (const auto& v : event.ejecta) {
+    protocol::Ejectum e;
+    e.vx = v.x;
+    e.vz = v.z;
+    e.speed = std::hypot(v.x, v.z);
+    e.angle_deg = std::atan2(v.z, v.x) * 180.0 / pi;
+    r.outcome.ejecta.push_back(e);
+  }
+  return r;
+}
+
 EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound) {
   EventFit out;
   std::vector<const campaign::ImpactRecord*> rebounds;

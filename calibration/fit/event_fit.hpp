@@ -20,6 +20,7 @@
 #include "campaign/results.hpp"
 
 #include <splash/event.hpp>
+#include <splash/model.hpp>
 #include <splash/laws.hpp>
 
 #include <array>
@@ -51,6 +52,11 @@ struct EventFit {
   std::vector<GoodnessOfFit> goodness;
   std::size_t impacts = 0, rebounds = 0, ejecta = 0;
 };
+
+/// A sampled splash event as a campaign record of an impact (fr, theta_deg, co, omega): what a DEM impact
+/// would have recorded, so that model samples and DEM results are read, fitted and plotted alike.
+campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
+                                       double omega);
 
 /// Fits the families to `records` with `rebound` the model's Eq. 8-9 law. Impacts are grouped into
 /// points by (Co, Omega, theta, Fr). Throws FitError with too few rebounds or ejecta (30 each).

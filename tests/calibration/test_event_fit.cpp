@@ -69,24 +69,8 @@ std::vector<campaign::ImpactRecord> draw_impacts(const splash::Model& model, int
     for (double theta : {10.0, 20.0, 40.0, 60.0, 90.0}) {
       for (double fr : {5.0, 10.0, 30.0, 60.0, 100.0}) {
         for (int i = 0; i < repeats; ++i) {
-          const splash::SplashEvent ev = bed.sample(fr, theta * deg, g);
-          campaign::ImpactRecord r;
+          campaign::ImpactRecord r = fit::record_of_event(bed.sample(fr, theta * deg, g), fr, theta, co, omega);
           r.id = static_cast<std::int64_t>(out.size());
-          r.fr = fr;
-          r.theta_deg = theta;
-          r.co = co;
-          r.omega = omega;
-          r.outcome.rebound = ev.rebound;
-          r.outcome.e = ev.e;
-          r.outcome.rebound_angle_deg = std::atan2(ev.rebound_velocity.z, ev.rebound_velocity.x) / deg;
-          for (const auto& v : ev.ejecta) {
-            protocol::Ejectum e;
-            e.vx = v.x;
-            e.vz = v.z;
-            e.speed = std::hypot(v.x, v.z);
-            e.angle_deg = std::atan2(v.z, v.x) / deg;
-            r.outcome.ejecta.push_back(e);
-          }
           out.push_back(std::move(r));
         }
       }
