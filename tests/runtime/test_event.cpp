@@ -166,6 +166,17 @@ TEST(Event, SampleMeansConvergeToTheMomentsForEveryModelWithDistributions) {
   }
 }
 
+TEST(Event, ShippedDistributionsCarryTheirStandardErrors) {
+  // A predictor's errors are an array in the file, read back per coefficient.
+  const splash::Model dry = splash::Model::builtin("dem2d-dry");
+  const auto se = dry.uncertainty("distributions.ejecta.ln_speed[1]");
+  ASSERT_TRUE(se.has_value());
+  EXPECT_GT(*se, 0.0);
+  EXPECT_LT(*se, std::abs(dry.event_laws()->ln_speed.c_ln_fr));  // the Fr dependence of speeds is resolved
+  EXPECT_FALSE(dry.uncertainty("distributions.ejecta.ln_speed[3]").has_value());  // no cohesion term: dry
+  EXPECT_TRUE(splash::Model::builtin("dem2d-moist").uncertainty("distributions.ejecta.ln_speed[3]").has_value());
+}
+
 TEST(Event, TheCohesionCovariateIsEq31sBondEnergy) {
   // chi = ln(1 + n xi Co / 2) = 2 ln(Fr_c / Fr_c0) of Eq. 31 with the energetic estimate's defaults.
   const splash::EnergeticEstimate est;
