@@ -96,6 +96,27 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
 
 }  // namespace
 
+EventFamilies Bed::families(double fr, double theta) const {
+  detail::require_distributions(*model_);
+  const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
+  if (fr == 0.0) detail::throw_invalid("Fr", -1, fr, "an impact at rest (Fr = 0) has no splash to draw from");
+  const EventLaws& laws = *model_->data.distributions;
+  const detail::ImpactCentres c = detail::impact_centres(model_->data, fr, theta, chi_);
+  EventFamilies f;
+  f.rebound_probability = c.rebound_probability;
+  // e's spread vanishes only where Eq. 8 gives e = 0 (A = B at normal incidence): a point mass at 0.
+  f.e = {c.e_mean, c.e_sd > 0.0 ? c.e_sd : 1e-300, 0.0, 1.0};
+  f.rebound_angle = {c.rebound_angle, c.rebound_angle_sd, 0.0, detail::pi};
+  if (laws.count == CountFamily::poisson) {
+    f.count = Poisson{n_mean};
+  } else {
+    f.count = NegativeBinomial{n_mean, laws.count_shape};
+  }
+  f.ejection_speed = {c.ln_speed, laws.ln_speed_sd};
+  f.ejection_angle = {c.ejection_angle, c.ejection_angle_sd, 0.0, detail::pi};
+  return f;
+}
+
 SplashEvent Bed::sample(double fr, double theta, Generator& g) const {
   detail::require_distributions(*model_);
   const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy

@@ -89,15 +89,19 @@ LikelihoodFit truncated_regression(const Eigen::MatrixXd& x, const Eigen::Vector
       start, step);
 }
 
-/// The logistic regression of rebound on the covariates, by iteratively reweighted least squares.
+/// The logistic regression of rebound on the covariates, by Newton's iterations (iteratively reweighted
+/// least squares), with a weak ridge penalty ridge |b|^2 / 2: where every grain rebounds the
+/// unpenalised maximum runs to infinity, and the penalty keeps it finite (P near 1, with finite
+/// errors), while it moves paper-sec3-beds' coefficients by less than 2 % of their errors.
 void fit_rebound_probability(const std::vector<campaign::ImpactRecord>& records, const Regressors& regressors,
                              EventFit& out) {
   const Eigen::Index k = regressors.size();
   Eigen::VectorXd b = Eigen::VectorXd::Zero(k);
   Eigen::MatrixXd information(k, k);
   for (int iteration = 0; iteration < 100; ++iteration) {
-    information.setZero();
-    Eigen::VectorXd score = Eigen::VectorXd::Zero(k);
+    constexpr double ridge = 0.01;
+    information = ridge * Eigen::MatrixXd::Identity(k, k);
+    Eigen::VectorXd score = -ridge * b;
     for (const auto& r : records) {
       const Eigen::VectorXd x = regressors(r).transpose();
       const double p = 1.0 / (1.0 + std::exp(-x.dot(b)));
@@ -286,6 +290,24 @@ void fit_counts(const std::vector<campaign::ImpactRecord>& records, EventFit& ou
   }
 }
 
+/// A parameter or error the records could not fix (NaN or infinite) must not reach a model file.
+void require_finite(const EventFit& f) {
+  const splash::EventLaws& l = f.laws;
+  std::vector<double> values{l.e_cv, l.rebound_angle_sd_deg, l.e_angle_correlation, l.ln_speed_sd,
+                             l.ejection_angle_sd_deg, l.speed_angle_correlation, f.e_cv_se, f.rebound_angle_sd_se,
+                             f.e_angle_correlation_se, f.ln_speed_sd_se, f.ejection_angle_sd_se, f.correlation_se,
+                             f.count_shape_se};
+  for (const splash::LinearPredictor& p : {l.rebound_logit, l.rebound_angle_deg, l.ln_speed, l.ejection_angle_deg}) {
+    values.insert(values.end(), {p.c0, p.c_ln_fr, p.c_sin, p.c_cohesion});
+  }
+  for (const auto& se : {f.rebound_logit_se, f.rebound_angle_se, f.ln_speed_se, f.ejection_angle_se}) {
+    values.insert(values.end(), se.begin(), se.end());
+  }
+  for (double v : values) {
+    if (!std::isfinite(v)) throw FitError("the records do not constrain every parameter of the distributions");
+  }
+}
+
 }  // namespace
 
 campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
@@ -334,6 +356,7 @@ EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const sp
   fit_rebound_angle(rebounds, rebound, regressors, out);
   fit_counts(records, out);
   fit_ejecta_velocities(records, regressors, out);
+  require_finite(out);
   return out;
 }
 

@@ -129,6 +129,20 @@ struct EventMoments {
   Velocity momentum_out;        ///< E[momentum of the rebound and the ejecta]; the difference went into the bed
 };
 
+/// The families an impact's event is drawn from, as values for pdf, cdf, quantile, mean and variance
+/// (distributions.hpp): e; the rebound angle and the ejection angle as their parents' truncated
+/// normals, in radians, before their correlations (given e, or the speed, the centre moves by rho sd z,
+/// z the standardised e or ln speed, and the sd shrinks by sqrt(1 - rho^2)); the count with the mean
+/// energy left in the bed, so its mean is N_ej; the ejection speed.
+struct EventFamilies {
+  double rebound_probability = 0.0;
+  TruncatedNormal e;
+  TruncatedNormal rebound_angle;
+  std::variant<Poisson, NegativeBinomial> count;
+  LogNormal ejection_speed;
+  TruncatedNormal ejection_angle;
+};
+
 /// A distribution of impact Froude numbers, as continuum codes assume (a truncated normal must have
 /// lo >= 0): Bed::moments averages the event over it.
 using ImpactSpeeds = std::variant<LogNormal, TruncatedNormal, Exponential>;

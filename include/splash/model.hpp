@@ -162,6 +162,8 @@ class SPLASH_API Bed {
   /// same as n scalar calls. Every element is checked first; on a bad one this throws Error naming its
   /// index and draws nothing.
   void sample(std::size_t n, const double* fr, const double* theta, Generator& g, EventBatch& out) const;
+  /// The families the event of one impact (Fr > 0) is drawn from. Same checks and errors as sample().
+  EventFamilies families(double fr, double theta) const;
   /// Means and variances of the event of one impact (EventMoments), from the families' closed forms
   /// and Boost.Math quadrature. Same checks and errors as sample().
   EventMoments moments(double fr, double theta) const;

@@ -131,6 +131,26 @@ TEST(EventFit, RecoversAnOverDispersedCount) {
   expect_within(f.laws.count_shape, f.count_shape_se, 3.0, "count shape");
 }
 
+TEST(EventFit, EveryGrainReboundingStillGivesAFiniteLaw) {
+  // Complete separation: the unpenalised logistic maximum is at infinity. The ridge keeps it finite,
+  // with a rebound probability near, not at, 1 (a small campaign of grazing impacts does this).
+  const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\""), "truth.toml");
+  auto records = draw_impacts(model, 10, 6);
+  for (auto& r : records) {
+    if (!r.outcome.rebound) {
+      r.outcome.rebound = true;
+      r.outcome.e = 0.5;
+      r.outcome.rebound_angle_deg = 40.0;
+    }
+  }
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law());
+  const splash::LinearPredictor& b = f.laws.rebound_logit;
+  const double logit = b.c0 + b.c_ln_fr * std::log(30.0) + b.c_sin * std::sin(20.0 * deg);
+  EXPECT_GT(logit, std::log(9.0)) << "P(rebound) above 0.9";
+  EXPECT_LT(logit, 20.0) << "and finite";
+  for (double se : f.rebound_logit_se) EXPECT_TRUE(std::isfinite(se));
+}
+
 TEST(EventFit, TooFewRecordsAreRefused) {
   const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\""), "truth.toml");
   auto records = draw_impacts(model, 1, 5);

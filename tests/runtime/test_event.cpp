@@ -7,10 +7,13 @@
 // when it did; docs/distributions.md gives how often per model).
 #include <splash/model.hpp>
 
+#include "family_checks.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -177,6 +180,32 @@ TEST(Event, ShippedDistributionsCarryTheirStandardErrors) {
   EXPECT_TRUE(splash::Model::builtin("dem2d-moist").uncertainty("distributions.ejecta.ln_speed[3]").has_value());
 }
 
+TEST(Event, EveryFamilyOfEveryShippedModelIsConsistent) {
+  // The checks every family passes (family_checks.hpp), on the families each model's events are drawn
+  // from at a grazing and a steep impact, on a dry bed and (for a cohesive model) a wet one.
+  auto check_bed = [](const splash::Bed& bed) {
+    SCOPED_TRACE("Co = " + std::to_string(bed.co()));
+    for (const auto& [fr, theta] : {std::pair{40.0, 12.0 * deg}, std::pair{25.0, 70.0 * deg}}) {
+      const splash::EventFamilies f = bed.families(fr, theta);
+      EXPECT_GT(f.rebound_probability, 0.0);
+      EXPECT_LE(f.rebound_probability, 1.0);
+      EXPECT_NEAR(splash::mean(f.e), bed.moments(fr, theta).e.mean, 1e-9);  // the moments' e is this family's
+      family_checks::expect_continuous_family(f.e, 0.0, 1.0, "e");
+      family_checks::expect_continuous_family(f.rebound_angle, 0.0, family_checks::pi, "rebound angle");
+      family_checks::expect_continuous_family(f.ejection_speed, 0.0, family_checks::inf, "ejection speed");
+      family_checks::expect_continuous_family(f.ejection_angle, 0.0, family_checks::pi, "ejection angle");
+      std::visit([](const auto& count) { family_checks::expect_count_family(count, "count"); }, f.count);
+      EXPECT_EQ(std::visit([](const auto& count) { return splash::mean(count); }, f.count), bed.ejecta(fr, theta).n_ej);
+    }
+  };
+  for (const auto& model : models_with_distributions()) {
+    SCOPED_TRACE(model.name());
+    check_bed(model.bed(0.0, 0.0));
+    if (model.cohesion_law()) check_bed(model.bed(30.0, 0.01));
+  }
+  EXPECT_THROW(splash::Model::builtin("dem2d-dry").bed(0.0, 0.0).families(0.0, 0.3), splash::Error);
+}
+
 TEST(Event, TheCohesionCovariateIsEq31sBondEnergy) {
   // chi = ln(1 + n xi Co / 2) = 2 ln(Fr_c / Fr_c0) of Eq. 31 with the energetic estimate's defaults.
   const splash::EnergeticEstimate est;
@@ -251,6 +280,27 @@ TEST(Event, TheSameSeedGivesTheSameEventsAndBatchesEqualScalarCalls) {
   }
   EXPECT_GT(batch.ejecta_vx.size(), 1000u);  // the comparison covered many ejecta
   EXPECT_EQ(g1.next(), g2.next());           // and both consumed the same draws
+}
+
+TEST(Event, ThreadsWithAGeneratorEachDrawWhatTheyWouldAlone) {
+  // One Bed shared by four threads, each with its own generator: the events of each equal those its
+  // generator gives alone, so a run depends on the seeds, not on the threads.
+  const splash::Bed bed = splash::Model::builtin("dem2d-dry").bed(0.0, 0.0);
+  const std::vector<double> fr(20000, 40.0), theta(20000, 12.0 * deg);
+  auto run = [&](std::uint64_t seed, splash::EventBatch& out) {
+    splash::Generator g(seed);
+    bed.sample(fr.size(), fr.data(), theta.data(), g, out);
+  };
+  std::vector<splash::EventBatch> parallel(4), alone(4);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < 4; ++t) threads.emplace_back(run, 100 + t, std::ref(parallel[t]));
+  for (auto& t : threads) t.join();
+  for (std::size_t t = 0; t < 4; ++t) {
+    run(100 + t, alone[t]);
+    EXPECT_EQ(parallel[t].ejecta_vx, alone[t].ejecta_vx) << "thread " << t;
+    EXPECT_EQ(parallel[t].rebound_vz, alone[t].rebound_vz) << "thread " << t;
+  }
+  EXPECT_NE(parallel[0].ejecta_vx, parallel[1].ejecta_vx);
 }
 
 TEST(Event, MomentsOverANarrowSpeedDistributionAreThoseOfItsCentre) {
