@@ -130,7 +130,10 @@ Result fit_combined(const CombinedLayout& layout, const Impacts& impacts, const 
     for (std::size_t i = 0; i < impacts.size(); ++i) {
       const splash::CohesionFactors& f = factors[bed_of[i]];
       const double n0 = splash::ejecta_slope_cohesionless(law.ejecta, e[i]) * f.n0_factor;
-      const double mean = splash::ejecta_mean_linear(n0, impacts[i]->fr, law.ejecta.fr_c0 * f.fr_c_factor);
+      // A trial step can push the threshold beyond what the library accepts as a Froude number (a large
+      // log Fr_c0 or exponent); at or above the impact's Fr, Eq. 10 gives no ejecta whatever its value.
+      const double fr_c = law.ejecta.fr_c0 * f.fr_c_factor;
+      const double mean = impacts[i]->fr > fr_c ? splash::ejecta_mean_linear(n0, impacts[i]->fr, fr_c) : 0.0;
       res[static_cast<Eigen::Index>(i)] = static_cast<double>(impacts[i]->outcome.ejecta.size()) - mean;
     }
   });
