@@ -58,7 +58,7 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
     const double z = c.e_sd > 0.0 ? (e - c.e_mean) / c.e_sd : 0.0;  // e's standardised parent normal
     const double rho = laws.e_angle_correlation;
     const double angle = detail::truncated_normal(c.rebound_angle + rho * c.rebound_angle_sd * z,
-                                                  c.rebound_angle_sd * std::sqrt(1.0 - rho * rho), 0.0, detail::pi, g);
+                                                  c.rebound_angle_sd * std::sqrt(1.0 - rho * rho), 0.0, detail::pi_hi, g);
     const double speed = e * fr;
     const detail::SinCos direction = detail::sincos_half_turn(angle);
     sink.rebound(e, speed * direction.cos, speed * direction.sin);
@@ -86,7 +86,7 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
     }
     if (!fits) break;  // the energy left cannot launch another grain
     const double angle = detail::truncated_normal(c.ejection_angle + rho * c.ejection_angle_sd * z,
-                                                  angle_sd_given_speed, 0.0, detail::pi, g);
+                                                  angle_sd_given_speed, 0.0, detail::pi_hi, g);
     const detail::SinCos direction = detail::sincos_half_turn(angle);
     sink.ejectum(speed * direction.cos, speed * direction.sin);
     energy -= speed * speed;
@@ -106,14 +106,14 @@ EventFamilies Bed::families(double fr, double theta) const {
   f.rebound_probability = c.rebound_probability;
   // e's spread vanishes only where Eq. 8 gives e = 0 (A = B at normal incidence): a point mass at 0.
   f.e = {c.e_mean, c.e_sd > 0.0 ? c.e_sd : 1e-300, 0.0, 1.0};
-  f.rebound_angle = {c.rebound_angle, c.rebound_angle_sd, 0.0, detail::pi};
+  f.rebound_angle = {c.rebound_angle, c.rebound_angle_sd, 0.0, detail::pi_hi};
   if (laws.count == CountFamily::poisson) {
     f.count = Poisson{n_mean};
   } else {
     f.count = NegativeBinomial{n_mean, laws.count_shape};
   }
   f.ejection_speed = {c.ln_speed, laws.ln_speed_sd};
-  f.ejection_angle = {c.ejection_angle, c.ejection_angle_sd, 0.0, detail::pi};
+  f.ejection_angle = {c.ejection_angle, c.ejection_angle_sd, 0.0, detail::pi_hi};
   return f;
 }
 

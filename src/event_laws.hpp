@@ -11,14 +11,36 @@
 
 namespace splash::detail {
 
-constexpr double pi = 2.0 * half_pi;
 constexpr double radians_per_degree = half_pi / 90.0;
+
+/// E[X^k], k = 1..4, of a normal(mu, sigma) truncated to [lo, hi] (sigma > 0, lo < hi, both finite),
+/// by the recurrence m_k = mu m_(k-1) + (k-1) sigma^2 m_(k-2) + sigma (lo^(k-1) phi(a) - hi^(k-1) phi(b)) / Z
+/// (a, b the standardised ends, Z their mass). Closed forms on erfc and exp: the sampler needs m2 at
+/// every impact, where Boost.Math's truncated moments (distributions.cpp) would cost several times more.
+struct TruncatedMoments {
+  double m1, m2, m3, m4;
+};
+inline TruncatedMoments truncated_normal_moments(double mu, double sigma, double lo, double hi) {
+  constexpr double inv_sqrt_2pi = 0.39894228040143267794, inv_sqrt2 = 0.70710678118654752440;
+  const double a = (lo - mu) / sigma, b = (hi - mu) / sigma;
+  const double pa = inv_sqrt_2pi * std::exp(-0.5 * a * a), pb = inv_sqrt_2pi * std::exp(-0.5 * b * b);
+  // Phi(b) - Phi(a) from whichever tail keeps its digits.
+  const double mass = a > 0.0 ? 0.5 * (std::erfc(a * inv_sqrt2) - std::erfc(b * inv_sqrt2))
+                              : 0.5 * (std::erfc(-b * inv_sqrt2) - std::erfc(-a * inv_sqrt2));
+  const double ea = sigma * pa / mass, eb = sigma * pb / mass;  // the ends' terms, lo^(k-1) and hi^(k-1) apart
+  const double m1 = mu + ea - eb;
+  const double m2 = mu * m1 + sigma * sigma + lo * ea - hi * eb;
+  const double m3 = mu * m2 + 2.0 * sigma * sigma * m1 + lo * lo * ea - hi * hi * eb;
+  const double m4 = mu * m3 + 3.0 * sigma * sigma * m2 + lo * lo * lo * ea - hi * hi * hi * eb;
+  return {m1, m2, m3, m4};
+}
 
 /// The families' parameters at one impact (angles in radians).
 struct ImpactCentres {
   double rebound_probability;
   double e_mean;  ///< the parent normal's centre, Eq. 8 (clipped to [0, 1] where a fit extrapolates)
   double e_sd;
+  TruncatedMoments e;  ///< E[e^k] of the truncated normal (e_mean^k when e_sd = 0)
   /// E[1 - e^2] over the event, the no-rebound events counting 1 (the impactor's energy all left in
   /// the bed): the count's mean is N_ej (1 - e^2) / energy_left_mean, so that its mean stays N_ej.
   double energy_left_mean;
@@ -28,23 +50,6 @@ struct ImpactCentres {
   double ejection_angle;
   double ejection_angle_sd;
 };
-
-/// E[X] and E[X^2] of a normal(mu, sigma) truncated to [lo, hi] (closed forms; sigma > 0, lo < hi).
-struct TruncatedMoments {
-  double m1, m2;
-};
-inline TruncatedMoments truncated_normal_moments(double mu, double sigma, double lo, double hi) {
-  constexpr double inv_sqrt_2pi = 0.39894228040143267794, inv_sqrt2 = 0.70710678118654752440;
-  const double a = (lo - mu) / sigma, b = (hi - mu) / sigma;
-  const double pa = inv_sqrt_2pi * std::exp(-0.5 * a * a), pb = inv_sqrt_2pi * std::exp(-0.5 * b * b);
-  // Phi(b) - Phi(a) from whichever tail keeps its digits.
-  const double mass = a > 0.0 ? 0.5 * (std::erfc(a * inv_sqrt2) - std::erfc(b * inv_sqrt2))
-                              : 0.5 * (std::erfc(-b * inv_sqrt2) - std::erfc(-a * inv_sqrt2));
-  const double shift = (pa - pb) / mass;
-  const double mean = mu + sigma * shift;
-  const double var = sigma * sigma * (1.0 + (a * pa - b * pb) / mass - shift * shift);
-  return {mean, var + mean * mean};
-}
 
 inline double predict(const LinearPredictor& p, double ln_fr, double sin_theta, double chi) {
   return p.c0 + p.c_ln_fr * ln_fr + p.c_sin * sin_theta + p.c_cohesion * chi;
@@ -61,8 +66,8 @@ inline ImpactCentres impact_centres(const ModelData& model, double fr, double th
   c.rebound_probability = 1.0 / (1.0 + std::exp(-predict(laws.rebound_logit, ln_fr, s, chi)));
   c.e_mean = e;
   c.e_sd = laws.e_cv * e;
-  const double e2 = c.e_sd > 0.0 ? truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0).m2 : e * e;
-  c.energy_left_mean = c.rebound_probability * (1.0 - e2) + (1.0 - c.rebound_probability);
+  c.e = c.e_sd > 0.0 ? truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0) : TruncatedMoments{e, e * e, e * e * e, e * e * e * e};
+  c.energy_left_mean = c.rebound_probability * (1.0 - c.e.m2) + (1.0 - c.rebound_probability);
   c.rebound_angle = predict(laws.rebound_angle_deg, ln_fr, s, chi) * radians_per_degree;
   c.rebound_angle_sd = laws.rebound_angle_sd_deg * radians_per_degree;
   c.ln_speed = predict(laws.ln_speed, ln_fr, s, chi);

@@ -1,5 +1,5 @@
 // Moments of the splash event (Bed::moments): closed forms where the families have them (the count,
-// the log-normal speed), Gauss-Legendre quadrature (Boost.Math's nodes) where they do not (the
+// the log-normal speed, e's truncated normal), Gauss-Legendre quadrature (Boost.Math's nodes) where they do not (the
 // truncated angles, the speed-angle correlation, an average over impact speeds).
 //
 // Each impact's moments are first gathered as raw moments E[X], E[X^2] with the weight that averages
@@ -61,10 +61,10 @@ struct AngleRaw {
 
 /// Truncated to (0, pi); the quadrature spans the normal's mass within 9 sd, which holds all but 2e-19.
 AngleRaw truncated_angle(double mu, double sd) {
-  const double lo = std::fmax(0.0, mu - 9.0 * sd), hi = std::fmin(detail::pi, mu + 9.0 * sd);
+  const double lo = std::fmax(0.0, mu - 9.0 * sd), hi = std::fmin(detail::pi_hi, mu + 9.0 * sd);
   AngleRaw r;
   if (lo >= hi) {  // all of the mass beyond one end: the truncated normal sits on that end
-    const double a = mu <= 0.0 ? 0.0 : detail::pi;
+    const double a = mu <= 0.0 ? 0.0 : detail::pi_hi;
     r.angle = {a, a * a};
     r.cos = {std::cos(a), std::cos(a) * std::cos(a)};
     r.sin = {0.0, 0.0};
@@ -88,9 +88,9 @@ AngleRaw truncated_angle(double mu, double sd) {
 
 /// A quantity x(z) of a standard normal z restricted to [z_lo, z_hi], and an angle correlated with z:
 /// angle | z normal(mu + rho sd z, sd sqrt(1 - rho^2)) truncated to (0, pi) (event.hpp's rebound and
-/// ejecta). Raw moments of x, of the angle, and of x cos(angle), x sin(angle).
+/// ejecta). Raw moments of the angle and of x cos(angle), x sin(angle) (x's own are closed forms).
 struct CorrelatedRaw {
-  Raw x, x_cos, x_sin;
+  Raw x_cos, x_sin;
   AngleRaw angle;
 };
 
@@ -104,12 +104,11 @@ CorrelatedRaw correlated(double z_lo, double z_hi, X&& x_of, double mu, double s
     const double x = x_of(z);
     const AngleRaw a = truncated_angle(mu + rho * sd * z, sd_given_z);
     mass += density;
-    r.x.add({x, x * x}, density);
     r.angle.add(a, density);
     r.x_cos.add({x * a.cos.m1, x * x * a.cos.m2}, density);
     r.x_sin.add({x * a.sin.m1, x * x * a.sin.m2}, density);
   });
-  for (Raw* q : {&r.x, &r.x_cos, &r.x_sin, &r.angle.angle, &r.angle.cos, &r.angle.sin}) q->scale(1.0 / mass);
+  for (Raw* q : {&r.x_cos, &r.x_sin, &r.angle.angle, &r.angle.cos, &r.angle.sin}) q->scale(1.0 / mass);
   return r;
 }
 
@@ -136,27 +135,17 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   const EventLaws& laws = *model.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
 
-  // Rebound: e = e_mean + e_sd z on [0, 1], its angle correlated with z.
+  // Rebound: e = e_mean + e_sd z on [0, 1] (its moments closed forms), its angle correlated with z.
   r.probability = c.rebound_probability;
-  double e4 = std::pow(c.e_mean, 4);  // E[e^4], for the count's variance
+  r.e = {c.e.m1, c.e.m2};
   if (c.e_sd > 0.0) {
     const CorrelatedRaw reb = correlated(
         -c.e_mean / c.e_sd, (1.0 - c.e_mean) / c.e_sd, [&](double z) { return c.e_mean + c.e_sd * z; },
         c.rebound_angle, c.rebound_angle_sd, laws.e_angle_correlation);
-    r.e = reb.x;
     r.rebound_angle = reb.angle;
     r.rebound_vx = reb.x_cos;
     r.rebound_vz = reb.x_sin;
-    double mass = 0.0, sum = 0.0;
-    integrate(std::fmax(0.0, c.e_mean - 9.0 * c.e_sd), std::fmin(1.0, c.e_mean + 9.0 * c.e_sd), 2,
-              [&](double x, double w) {
-                const double z = (x - c.e_mean) / c.e_sd, density = w * std::exp(-0.5 * z * z);
-                mass += density;
-                sum += density * x * x * x * x;
-              });
-    e4 = sum / mass;
   } else {  // e fixed: the angle is its own truncated normal
-    r.e = {c.e_mean, c.e_mean * c.e_mean};
     r.rebound_angle = truncated_angle(c.rebound_angle, c.rebound_angle_sd);
     r.rebound_vx = {c.e_mean * r.rebound_angle.cos.m1, r.e.m2 * r.rebound_angle.cos.m2};
     r.rebound_vz = {c.e_mean * r.rebound_angle.sin.m1, r.e.m2 * r.rebound_angle.sin.m2};
@@ -170,7 +159,7 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   // lambda = N_ej (1 - e^2) / E[1 - e^2]; E[N^2] = E[lambda] + E[lambda^2] (1 + 1/k for the negative
   // binomial).
   const double p = c.rebound_probability;
-  const double left2 = p * (1.0 - 2.0 * r.e.m2 + e4) + (1.0 - p);  // E[(1 - e^2)^2]
+  const double left2 = p * (1.0 - 2.0 * c.e.m2 + c.e.m4) + (1.0 - p);  // E[(1 - e^2)^2]
   const double lambda2 = c.energy_left_mean > 0.0 ? n_mean * n_mean * left2 / (c.energy_left_mean * c.energy_left_mean)
                                                   : n_mean * n_mean;
   const double dispersion = laws.count == CountFamily::negative_binomial ? 1.0 + 1.0 / laws.count_shape : 1.0;

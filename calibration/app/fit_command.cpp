@@ -9,6 +9,7 @@
 
 #include <splash/laws.hpp>
 #include <splash/model.hpp>
+#include <splash/units.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -202,7 +203,7 @@ void write_model_sample(const std::string& folder, const std::string& model_file
     const auto& [co, omega, theta_deg, fr] = point;
     const splash::Bed bed = model.bed(co, omega);
     for (int i = 0; i < 10 * count; ++i) {
-      campaign::ImpactRecord r = fit::record_of_event(bed.sample(fr, theta_deg * std::acos(-1.0) / 180.0, g), fr,
+      campaign::ImpactRecord r = fit::record_of_event(bed.sample(fr, splash::radians(theta_deg), g), fr,
                                                       theta_deg, co, omega);
       r.id = static_cast<std::int64_t>(sample.size());
       sample.push_back(std::move(r));
@@ -231,6 +232,11 @@ std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::Impac
                 l.ln_speed.c0, l.ln_speed.c_ln_fr, l.ln_speed.c_sin, l.ln_speed_sd, l.ejection_angle_deg.c0,
                 l.ejection_angle_deg.c_ln_fr, l.ejection_angle_deg.c_sin, l.ejection_angle_sd_deg, l.speed_angle_correlation,
                 f.correlation_se);
+    for (const auto& [what, wins] : {std::pair{"ejection speeds", &f.speed_family_best}, std::pair{"counts", &f.count_family_best}}) {
+      std::printf("  best family by AIC at each point, %s:", what);
+      for (const auto& [name, n] : *wins) std::printf(" %s %d", name.c_str(), n);
+      std::printf("\n");
+    }
     for (const auto& g : f.goodness) {
       std::printf("  KS %-15s %.4f over %zu (5 %% critical %.4f)\n", g.quantity.c_str(), g.ks_distance, g.n, g.ks_critical);
     }

@@ -2,9 +2,12 @@
 
 #include "impact_fits.hpp"  // sin_deg
 #include "least_squares.hpp"
+#include "family_fit.hpp"
 #include "maximum_likelihood.hpp"
 
+#include <splash/distributions.hpp>
 #include <splash/laws.hpp>
+#include <splash/units.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +18,6 @@
 namespace fit {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double inv_sqrt2 = 0.70710678118654752440;
 
 /// Phi(b) - Phi(a) from whichever tail keeps its digits.
@@ -24,15 +26,16 @@ double normal_mass(double a, double b) {
                  : 0.5 * (std::erfc(-b * inv_sqrt2) - std::erfc(-a * inv_sqrt2));
 }
 
-/// ln pdf of normal(mu, sigma) truncated to [lo, hi] at x.
+/// ln pdf of normal(mu, sigma) truncated to [lo, hi] at x: the likelihoods' inner loop (every record at
+/// every evaluation), so on erfc and log directly rather than through splash::pdf(TruncatedNormal).
 double log_truncated_pdf(double x, double mu, double sigma, double lo, double hi) {
   const double z = (x - mu) / sigma;
   return -0.5 * z * z - std::log(sigma) - 0.91893853320467274178 - std::log(normal_mass((lo - mu) / sigma, (hi - mu) / sigma));
 }
 
+/// The probability transform of x under the runtime's own family, for the KS distances.
 double truncated_cdf(double x, double mu, double sigma, double lo, double hi) {
-  const double a = (lo - mu) / sigma;
-  return normal_mass(a, (x - mu) / sigma) / normal_mass(a, (hi - mu) / sigma);
+  return splash::cdf(splash::TruncatedNormal{mu, sigma, lo, hi}, x);
 }
 
 /// The regressors of a linear predictor: [1, ln Fr, sin theta] and, when the records include cohesive
@@ -118,7 +121,7 @@ void fit_rebound_probability(const std::vector<campaign::ImpactRecord>& records,
 
 /// Eq. 8's e at an impact, clipped to [1e-6, 1] as the runtime clips it.
 double clipped_restitution(const splash::ReboundLaw& law, double theta_deg) {
-  return std::fmin(1.0, std::fmax(1e-6, splash::restitution_mean(law, theta_deg * pi / 180.0)));
+  return std::fmin(1.0, std::fmax(1e-6, splash::restitution_mean(law, splash::radians(theta_deg))));
 }
 
 void fit_restitution_spread(const std::vector<const campaign::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
@@ -235,7 +238,7 @@ void fit_ejecta_velocities(const std::vector<campaign::ImpactRecord>& records, c
 }
 
 /// Poisson and negative binomial counts around each impact's mean.
-void fit_counts(const std::vector<campaign::ImpactRecord>& records, EventFit& out) {
+void fit_count_family(const std::vector<campaign::ImpactRecord>& records, EventFit& out) {
   using Point = std::tuple<double, double, double, double>;
   struct Sums {
     double n = 0.0, count = 0.0, left = 0.0;
@@ -308,6 +311,23 @@ void require_finite(const EventFit& f) {
   }
 }
 
+/// The families that fit each point's own records best (EventFit::speed_family_best, count_family_best).
+void compare_families_per_point(const std::vector<campaign::ImpactRecord>& records, EventFit& out) {
+  struct Point {
+    std::vector<double> speeds, counts;
+  };
+  std::map<std::tuple<double, double, double, double>, Point> points;
+  for (const auto& r : records) {
+    Point& p = points[{r.co, r.omega, r.theta_deg, r.fr}];
+    p.counts.push_back(static_cast<double>(r.outcome.ejecta.size()));
+    for (const auto& ej : r.outcome.ejecta) p.speeds.push_back(ej.speed);
+  }
+  for (const auto& [key, p] : points) {
+    if (p.speeds.size() >= 100) ++out.speed_family_best[fit_continuous(p.speeds).front().name];
+    if (!p.speeds.empty() && p.counts.size() >= 3) ++out.count_family_best[fit_counts(p.counts).front().name];
+  }
+}
+
 }  // namespace
 
 campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
@@ -321,14 +341,14 @@ campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double 
   if (event.rebound) {
     r.outcome.e = event.e;
     r.outcome.e_z = event.rebound_velocity.z / (fr * sin_deg(theta_deg));
-    r.outcome.rebound_angle_deg = std::atan2(event.rebound_velocity.z, event.rebound_velocity.x) * 180.0 / pi;
+    r.outcome.rebound_angle_deg = splash::degrees(std::atan2(event.rebound_velocity.z, event.rebound_velocity.x));
   }
   for (const auto& v : event.ejecta) {
     protocol::Ejectum e;
     e.vx = v.x;
     e.vz = v.z;
     e.speed = std::hypot(v.x, v.z);
-    e.angle_deg = std::atan2(v.z, v.x) * 180.0 / pi;
+    e.angle_deg = splash::degrees(std::atan2(v.z, v.x));
     r.outcome.ejecta.push_back(e);
   }
   return r;
@@ -354,7 +374,8 @@ EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const sp
   fit_rebound_probability(records, regressors, out);
   fit_restitution_spread(rebounds, rebound, out);
   fit_rebound_angle(rebounds, rebound, regressors, out);
-  fit_counts(records, out);
+  fit_count_family(records, out);
+  compare_families_per_point(records, out);
   fit_ejecta_velocities(records, regressors, out);
   require_finite(out);
   return out;

@@ -24,6 +24,7 @@
 #include <splash/laws.hpp>
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,11 @@ struct EventFit {
   double aic_poisson = 0.0;             ///< Poisson, mean following the energy left (Eq. 11 per event)
   double aic_negative_binomial = 0.0;   ///< the same, negative binomial (+infinity if its shape runs off)
   double aic_poisson_point_mean = 0.0;  ///< Poisson with the point's mean for every impact
+  /// Per (bed, theta, Fr) point, the family that describes the point's own records best by AIC among
+  /// family_fit.hpp's candidates, and at how many points: the ejection speeds (points with >= 100
+  /// ejecta; normal, log-normal, exponential) and the counts (points with ejecta; Poisson, negative
+  /// binomial, each point's impacts pooled whatever their e). The evidence for the families chosen.
+  std::map<std::string, int> speed_family_best, count_family_best;
   std::vector<GoodnessOfFit> goodness;
   std::size_t impacts = 0, rebounds = 0, ejecta = 0;
 };

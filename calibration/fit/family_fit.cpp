@@ -1,6 +1,7 @@
 #include "family_fit.hpp"
 
 #include "least_squares.hpp"
+#include "maximum_likelihood.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -83,19 +84,16 @@ std::vector<FamilyFit> fit_counts(const std::vector<double>& counts) {
   const double m = mean_of(counts), v = variance_of(counts, m);
   std::vector<FamilyFit> fits{finish("poisson", splash::Poisson{m}, 1, counts)};
   if (m > 0.0 && v > m) {
-    // The mean's maximum-likelihood estimate is the sample mean; the shape's, a golden-section search of
-    // the log-likelihood in log(shape), started around the moment estimate m^2 / (v - m).
-    double lo = std::log(m * m / (v - m)) - 4.0, hi = lo + 8.0;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    for (int it = 0; it < 60; ++it) {
-      const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-      if (nb_log_likelihood(counts, m, std::exp(a)) > nb_log_likelihood(counts, m, std::exp(b))) {
-        hi = b;
-      } else {
-        lo = a;
-      }
+    // The mean's maximum-likelihood estimate is the sample mean; the shape's, from the moment estimate
+    // m^2 / (v - m), by the fits' maximum likelihood in log(shape). A shape the counts do not constrain
+    // (a Hessian that is not positive) leaves Poisson alone.
+    try {
+      const LikelihoodFit f = maximise_likelihood(
+          [&](const Eigen::VectorXd& p) { return -nb_log_likelihood(counts, m, std::exp(p[0])); },
+          Eigen::VectorXd::Constant(1, std::log(m * m / (v - m))), Eigen::VectorXd::Constant(1, 0.5));
+      fits.push_back(finish("negative_binomial", splash::NegativeBinomial{m, std::exp(f.value[0])}, 2, counts));
+    } catch (const FitError&) {
     }
-    fits.push_back(finish("negative_binomial", splash::NegativeBinomial{m, std::exp(0.5 * (lo + hi))}, 2, counts));
   }
   by_aic(fits);
   return fits;

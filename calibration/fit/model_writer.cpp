@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <cstdio>
 #include <sstream>
 
@@ -38,10 +39,29 @@ struct Laws {
 
 /// A predictor's coefficients (or their errors), with the cohesion term when it was fitted.
 std::string coefficients(const std::array<double, 4>& a, bool cohesion) {
-  return "[" + num(a[0]) + ", " + num(a[1]) + ", " + num(a[2]) + (cohesion ? ", " + num(a[3]) : std::string()) + "]";
+  std::string out = "[";
+  for (std::size_t i = 0; i < (cohesion ? 4u : 3u); ++i) {
+    if (i > 0) out += ", ";
+    out += num(a[i]);
+  }
+  return out + "]";
 }
 std::string coefficients(const splash::LinearPredictor& p, bool cohesion) {
   return coefficients(std::array<double, 4>{p.c0, p.c_ln_fr, p.c_sin, p.c_cohesion}, cohesion);
+}
+
+/// "lognormal at 25 of 25 points, normal at 0" style: how often each family won.
+std::string tally(const std::map<std::string, int>& wins) {
+  int total = 0;
+  for (const auto& [name, n] : wins) total += n;
+  std::string out;
+  for (const auto& [name, n] : wins) {
+    if (!out.empty()) out += ", ";
+    out += name;
+    out += " at ";
+    out += std::to_string(n);
+  }
+  return (out.empty() ? std::string("none") : out) + " of " + std::to_string(total) + " points";
 }
 
 /// [distributions], with the goodness of fit as comments.
@@ -55,6 +75,8 @@ std::string distributions_toml(const EventFit& f) {
   o << "\n# Counts, AIC: Poisson " << num(f.aic_poisson) << ", negative binomial "
     << (std::isfinite(f.aic_negative_binomial) ? num(f.aic_negative_binomial) : std::string("- (its shape runs to infinity)"))
     << "; Poisson without the energy conditioning " << num(f.aic_poisson_point_mean) << "\n"
+    << "# Best family by AIC at each point's own records: ejection speeds " << tally(f.speed_family_best)
+    << "; counts " << tally(f.count_family_best) << "\n"
     << "[distributions.rebound]\n"
     << "probability_logit = " << coefficients(l.rebound_logit, f.cohesion_fitted) << "\ne_cv = " << num(l.e_cv) << "\nangle_deg = "
     << coefficients(l.rebound_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.rebound_angle_sd_deg)

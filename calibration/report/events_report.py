@@ -77,7 +77,6 @@ def main():
     ap.add_argument("--fit", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--results", action="append", required=True)
-    ap.add_argument("--check", action="append", default=[])
     args = ap.parse_args()
     with open(args.fit) as f:
         model = json.load(f)["model"]

@@ -120,6 +120,11 @@ TEST(EventFit, RecoversPoissonFamiliesDrawnByTheRuntime) {
   EXPECT_EQ(f.laws.count, splash::CountFamily::poisson) << "AIC Poisson " << f.aic_poisson << ", NB " << f.aic_negative_binomial;
   // The energy conditioning of the counts is in the truth, so it must win over the point means.
   EXPECT_LT(f.aic_poisson, f.aic_poisson_point_mean);
+  // The speeds are log-normal at every point: the per-point comparison must say so nearly everywhere.
+  int points = 0;
+  for (const auto& [name, n] : f.speed_family_best) points += n;
+  EXPECT_GT(points, 20);
+  EXPECT_GE(f.speed_family_best.count("lognormal") ? f.speed_family_best.at("lognormal") : 0, points - 2);
 }
 
 TEST(EventFit, RecoversAnOverDispersedCount) {

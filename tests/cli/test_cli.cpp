@@ -198,8 +198,10 @@ TEST(CliSample, EventsAndTheirEjectaAreReproducibleAndEnergyBounded) {
     EXPECT_EQ(e[10], count[i - 1]) << events[i];
     EXPECT_LE(e[6] * e[6] * 1600.0 + energy[i - 1], 1600.0 * (1.0 + 1e-12)) << events[i];
   }
-  EXPECT_EQ(splash(args).out, r.out);  // the same seed: the same events
-  EXPECT_EQ(slurp(ejecta), slurp(ejecta));
+  // The same seed: the same events and the same ejecta (the second run rewrites the ejecta file).
+  const std::string first_ejecta = slurp(ejecta);
+  EXPECT_EQ(splash(args).out, r.out);
+  EXPECT_EQ(slurp(ejecta), first_ejecta);
   EXPECT_NE(splash("sample -n 300 --seed 6 --fr 40 --theta 12 --model dem2d-dry").out, r.out);
   std::remove(ejecta.c_str());
 }

@@ -189,7 +189,10 @@ TEST(Event, EveryFamilyOfEveryShippedModelIsConsistent) {
       const splash::EventFamilies f = bed.families(fr, theta);
       EXPECT_GT(f.rebound_probability, 0.0);
       EXPECT_LE(f.rebound_probability, 1.0);
-      EXPECT_NEAR(splash::mean(f.e), bed.moments(fr, theta).e.mean, 1e-9);  // the moments' e is this family's
+      // The moments' and the sampler's e (closed forms of the truncated normal) are Boost.Math's family.
+      const splash::EventMoments m = bed.moments(fr, theta);
+      EXPECT_NEAR(splash::mean(f.e), m.e.mean, 1e-12);
+      EXPECT_NEAR(splash::variance(f.e), m.e.variance, 1e-12);
       family_checks::expect_continuous_family(f.e, 0.0, 1.0, "e");
       family_checks::expect_continuous_family(f.rebound_angle, 0.0, family_checks::pi, "rebound angle");
       family_checks::expect_continuous_family(f.ejection_speed, 0.0, family_checks::inf, "ejection speed");
