@@ -39,10 +39,16 @@ std::string json_estimate(const fit::Estimate& e) {
   return buf;
 }
 
+std::string json_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
 std::string json_power_law(const std::optional<fit::BrokenPowerLaw>& law) {
   if (!law) return "null";
   return "{\"plateau\": " + json_estimate(law->plateau) + ", \"x_c\": " + json_estimate(law->x_c) +
-         ", \"exponent\": " + json_estimate(law->exponent) + ", \"chi2\": " + std::to_string(law->chi2) +
+         ", \"exponent\": " + json_estimate(law->exponent) + ", \"chi2\": " + json_number(law->chi2) +
          ", \"dof\": " + std::to_string(law->dof) + "}";
 }
 
@@ -61,51 +67,42 @@ void run_report_script(const char* script, const std::vector<std::string>& resul
   std::printf("report: %s (%s)\n", dir.c_str(), script);
 }
 
-/// One fit per packing of an ensemble (no bootstrap): how much of the calibration is one bed's.
-/// Packings without enough impacts for a fit are reported and left out.
-struct PackingFit {
-  std::uint64_t seed = 0;
-  fit::DryFit fit;
-};
+/// A campaign's records by the packing seed of their beds.
+using RecordsByPacking = std::map<std::uint64_t, std::vector<campaign::ImpactRecord>>;
 
-std::vector<PackingFit> fit_each_packing(const campaign::CampaignSpec& spec, const std::vector<campaign::ImpactRecord>& records) {
-  std::vector<PackingFit> out;
-  if (spec.beds.size() < 2) return out;
+void add_records_by_packing(const campaign::CampaignSpec& spec, const std::vector<campaign::ImpactRecord>& records,
+                            RecordsByPacking& out) {
   std::vector<std::size_t> bed_of_id;
   for (const auto& t : campaign::plan(spec)) bed_of_id.push_back(t.bed);
-  for (std::size_t b = 0; b < spec.beds.size(); ++b) {
-    std::vector<campaign::ImpactRecord> mine;
-    for (const auto& r : records) {
-      if (bed_of_id.at(static_cast<std::size_t>(r.id)) == b) mine.push_back(r);
-    }
+  for (const auto& r : records) out[spec.beds[bed_of_id.at(static_cast<std::size_t>(r.id))].packing_seed].push_back(r);
+}
+
+/// One fit per packing of an ensemble (no bootstrap): how much of the calibration is one bed's.
+/// Packings without enough impacts for a fit are reported and left out.
+template <class Fit>
+struct PackingFits {
+  std::vector<std::uint64_t> seeds;
+  std::vector<Fit> fits;
+};
+
+template <class Fit, class FitOne>
+PackingFits<Fit> fit_each_packing(const RecordsByPacking& by_packing, FitOne fit_one) {
+  PackingFits<Fit> out;
+  if (by_packing.size() < 2) return out;
+  for (const auto& [seed, mine] : by_packing) {
     try {
-      out.push_back({spec.beds[b].packing_seed, fit::fit_dry(mine, 0)});
+      out.fits.push_back(fit_one(mine));
+      out.seeds.push_back(seed);
     } catch (const fit::FitError& e) {  // e.g. a packing whose impacts have not run yet
-      std::printf("packing seed %llu: no fit of its own (%zu impacts): %s\n",
-                  static_cast<unsigned long long>(spec.beds[b].packing_seed), mine.size(), e.what());
+      std::printf("packing seed %llu: no fit of its own (%zu impacts): %s\n", static_cast<unsigned long long>(seed),
+                  mine.size(), e.what());
     }
   }
   return out;
 }
 
-/// The ensemble's error from the spread of its packings' fits: sd / sqrt(n), n >= 3.
-void add_packing_spread(fit::DryFit& f, const std::vector<PackingFit>& packings) {
-  if (packings.size() < 3) return;
-  auto spread = [&](fit::Estimate fit::DryFit::*member) {
-    double mean = 0.0, ss = 0.0;
-    for (const auto& p : packings) mean += (p.fit.*member).value;
-    mean /= static_cast<double>(packings.size());
-    for (const auto& p : packings) ss += ((p.fit.*member).value - mean) * ((p.fit.*member).value - mean);
-    (f.*member).se_packings = std::sqrt(ss / static_cast<double>(packings.size() - 1) / static_cast<double>(packings.size()));
-  };
-  for (auto member : {&fit::DryFit::A, &fit::DryFit::B, &fit::DryFit::A_z, &fit::DryFit::B_z, &fit::DryFit::fr_c,
-                      &fit::DryFit::alpha}) {
-    spread(member);
-  }
-}
-
 void write_dry_json(const std::string& path, const std::string& name, const std::string& model, const fit::DryFit& f,
-                    const std::vector<PackingFit>& packings) {
+                    const PackingFits<fit::DryFit>& packings) {
   std::ofstream j(path);
   j << "{\"campaign\": \"" << name << "\", \"model\": \"" << model << "\", \"impacts\": " << f.impacts
     << ", \"rebounds\": " << f.rebounds << ", \"bootstrap_samples\": " << f.bootstrap_samples << ",\n"
@@ -116,9 +113,9 @@ void write_dry_json(const std::string& path, const std::string& name, const std:
     j << (i ? ", " : "") << "{\"theta_deg\": " << f.slopes[i].theta_deg << ", \"n0\": " << json_estimate(f.slopes[i].n0) << "}";
   }
   j << "],\n \"packings\": [";
-  for (std::size_t i = 0; i < packings.size(); ++i) {
-    const fit::DryFit& p = packings[i].fit;
-    j << (i ? ",\n  " : "\n  ") << "{\"seed\": " << packings[i].seed << ", \"impacts\": " << p.impacts
+  for (std::size_t i = 0; i < packings.fits.size(); ++i) {
+    const fit::DryFit& p = packings.fits[i];
+    j << (i ? ",\n  " : "\n  ") << "{\"seed\": " << packings.seeds[i] << ", \"impacts\": " << p.impacts
       << ", \"A\": " << json_estimate(p.A) << ", \"B\": " << json_estimate(p.B) << ", \"A_z\": " << json_estimate(p.A_z)
       << ", \"B_z\": " << json_estimate(p.B_z) << ", \"Fr_c\": " << json_estimate(p.fr_c)
       << ", \"alpha\": " << json_estimate(p.alpha) << "}";
@@ -126,16 +123,29 @@ void write_dry_json(const std::string& path, const std::string& name, const std:
   j << "]}\n";
 }
 
-void write_cohesive_json(const std::string& path, const std::string& model, const fit::CohesiveFit& f) {
+/// The combined law's estimates and the series' power laws of a wet fit, as JSON members.
+std::string json_cohesive_laws(const fit::CohesiveFit& f) {
+  std::string j = "\"A\": " + json_estimate(f.A) + ", \"B\": " + json_estimate(f.B) + ", \"A_z\": " + json_estimate(f.A_z) +
+                  ", \"B_z\": " + json_estimate(f.B_z) + ",\n \"Fr_c0\": " + json_estimate(f.fr_c0) +
+                  ", \"alpha\": " + json_estimate(f.alpha) + ",\n \"Co_c0\": " + json_estimate(f.co_c0) +
+                  ", \"beta_Frc\": " + json_estimate(f.beta_frc) + ", \"beta_N0\": " + json_estimate(f.beta_n0) +
+                  ",\n \"delta_Frc\": " + json_estimate(f.delta_frc) + ", \"delta_N0\": " + json_estimate(f.delta_n0) +
+                  ",\n \"series\": [";
+  for (std::size_t i = 0; i < f.series.size(); ++i) {
+    const auto& s = f.series[i];
+    j += std::string(i ? ",\n  " : "\n  ") + "{\"variable\": \"" + s.variable + "\", \"fixed\": " + json_number(s.fixed) +
+         ", \"Fr_c\": " + json_power_law(s.fr_c) + ", \"N0\": " + json_power_law(s.n0) + ", \"problem\": \"" + s.problem +
+         "\"}";
+  }
+  return j + "]";
+}
+
+void write_cohesive_json(const std::string& path, const std::string& model, const fit::CohesiveFit& f,
+                         const PackingFits<fit::CohesiveFit>& packings) {
   std::ofstream j(path);
   j << "{\"model\": \"" << model << "\", \"impacts\": " << f.impacts << ", \"rebounds\": " << f.rebounds
-    << ", \"bootstrap_samples\": " << f.bootstrap_samples << ", \"theta_ref\": " << f.theta_ref << ",\n"
-    << " \"A\": " << json_estimate(f.A) << ",\n \"B\": " << json_estimate(f.B) << ",\n \"A_z\": " << json_estimate(f.A_z)
-    << ",\n \"B_z\": " << json_estimate(f.B_z) << ",\n \"Fr_c0\": " << json_estimate(f.fr_c0)
-    << ",\n \"alpha\": " << json_estimate(f.alpha) << ",\n \"Co_c0\": " << json_estimate(f.co_c0)
-    << ",\n \"beta_Frc\": " << json_estimate(f.beta_frc) << ",\n \"beta_N0\": " << json_estimate(f.beta_n0)
-    << ",\n \"delta_Frc\": " << json_estimate(f.delta_frc) << ",\n \"delta_N0\": " << json_estimate(f.delta_n0)
-    << ",\n \"Omega0\": " << f.omega0 << ", \"co_fitted\": " << (f.co_fitted ? "true" : "false")
+    << ", \"bootstrap_samples\": " << f.bootstrap_samples << ", \"theta_ref\": " << f.theta_ref << ",\n "
+    << json_cohesive_laws(f) << ",\n \"Omega0\": " << f.omega0 << ", \"co_fitted\": " << (f.co_fitted ? "true" : "false")
     << ", \"omega_fitted\": " << (f.omega_fitted ? "true" : "false") << ",\n \"at_bound\": {";
   for (std::size_t i = 0; i < f.at_bound.size(); ++i) {
     j << (i ? ", " : "") << "\"" << f.at_bound[i].first << "\": " << f.at_bound[i].second;
@@ -151,12 +161,10 @@ void write_cohesive_json(const std::string& path, const std::string& model, cons
       << ", \"resolved\": " << (l.resolved ? "true" : "false") << ", \"Fr_c\": " << json_estimate(l.fr_c)
       << ", \"N0\": " << json_estimate(l.n0) << "}";
   }
-  j << "],\n \"series\": [";
-  for (std::size_t i = 0; i < f.series.size(); ++i) {
-    const auto& s = f.series[i];
-    j << (i ? ",\n  " : "\n  ") << "{\"variable\": \"" << s.variable << "\", \"fixed\": " << s.fixed
-      << ", \"Fr_c\": " << json_power_law(s.fr_c) << ", \"N0\": " << json_power_law(s.n0) << ", \"problem\": \""
-      << s.problem << "\"}";
+  j << "],\n \"packings\": [";
+  for (std::size_t i = 0; i < packings.fits.size(); ++i) {
+    j << (i ? ",\n " : "\n ") << "{\"seed\": " << packings.seeds[i] << ", \"impacts\": " << packings.fits[i].impacts
+      << ",\n " << json_cohesive_laws(packings.fits[i]) << "}";
   }
   j << "]}\n";
 }
@@ -248,16 +256,17 @@ std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::Impac
 }
 
 int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spec,
-                   const std::vector<campaign::ImpactRecord>& records, const std::string& output, int bootstrap,
-                   const std::string& report_dir) {
+                   const std::vector<campaign::ImpactRecord>& records, const RecordsByPacking& by_packing,
+                   const std::string& output, int bootstrap, const std::string& report_dir) {
   for (const auto& bed : spec.beds) {
     if (bed.k_n != spec.beds.front().k_n || bed.dt != spec.beds.front().dt) {
       throw campaign::CampaignError(results + ": its beds differ in stiffness; a dry fit pools beds of one stiffness only");
     }
   }
   fit::DryFit f = fit::fit_dry(records, bootstrap, spec.series.front().seed);
-  const std::vector<PackingFit> packings = fit_each_packing(spec, records);
-  add_packing_spread(f, packings);
+  const auto packings = fit_each_packing<fit::DryFit>(by_packing, [](const auto& r) { return fit::fit_dry(r, 0); });
+  fit::add_packing_spread(f, packings.fits, {&fit::DryFit::A, &fit::DryFit::B, &fit::DryFit::A_z, &fit::DryFit::B_z,
+                                             &fit::DryFit::fr_c, &fit::DryFit::alpha});
   const std::string name = std::filesystem::path(output).stem().string();
   const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z);
   write_model(fit::dry_model_toml(name, f, events ? &*events : nullptr, spec, today()), output);
@@ -267,10 +276,11 @@ int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spe
   for (const auto& s : f.slopes) {
     std::printf("N0(%4.0f)   %10.4f %10.4f %10.4f\n", s.theta_deg, s.n0.value, s.n0.se_fit, s.n0.se_bootstrap);
   }
-  if (!packings.empty()) std::printf("each packing alone:\n%6s %8s %8s %8s %8s %8s %8s\n", "seed", "A", "B", "A_z", "B_z", "Fr_c", "alpha");
-  for (const auto& p : packings) {
-    std::printf("%6llu %8.4f %8.4f %8.4f %8.4f %8.3f %8.4f\n", static_cast<unsigned long long>(p.seed), p.fit.A.value,
-                p.fit.B.value, p.fit.A_z.value, p.fit.B_z.value, p.fit.fr_c.value, p.fit.alpha.value);
+  if (!packings.fits.empty()) std::printf("each packing alone:\n%6s %8s %8s %8s %8s %8s %8s\n", "seed", "A", "B", "A_z", "B_z", "Fr_c", "alpha");
+  for (std::size_t i = 0; i < packings.fits.size(); ++i) {
+    const fit::DryFit& p = packings.fits[i];
+    std::printf("%6llu %8.4f %8.4f %8.4f %8.4f %8.3f %8.4f\n", static_cast<unsigned long long>(packings.seeds[i]), p.A.value,
+                p.B.value, p.A_z.value, p.B_z.value, p.fr_c.value, p.alpha.value);
   }
   if (!report_dir.empty()) {
     std::filesystem::create_directories(report_dir);
@@ -284,10 +294,59 @@ int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spe
   return 0;
 }
 
+/// The packings' spread in the ensemble's series laws (Eqs. 13-14, 20-21), for each series that three
+/// packings or more have fits of.
+void add_series_spread(fit::CohesiveFit& f, const PackingFits<fit::CohesiveFit>& packings) {
+  for (auto& s : f.series) {
+    if (!s.fr_c || !s.n0) continue;
+    std::vector<fit::BrokenPowerLaw> fr_c, n0;
+    for (const auto& p : packings.fits) {
+      for (const auto& q : p.series) {
+        if (q.variable != s.variable || q.fixed != s.fixed || !q.fr_c || !q.n0) continue;
+        fr_c.push_back(*q.fr_c);
+        n0.push_back(*q.n0);
+      }
+    }
+    for (auto [law, laws] : {std::pair{&*s.fr_c, &fr_c}, std::pair{&*s.n0, &n0}}) {
+      fit::add_packing_spread(*law, *laws, {&fit::BrokenPowerLaw::plateau, &fit::BrokenPowerLaw::x_c,
+                                            &fit::BrokenPowerLaw::exponent});
+    }
+  }
+}
+
+/// Each packing's combined law and series exponents, one row a packing.
+void print_packing_laws(const PackingFits<fit::CohesiveFit>& packings) {
+  if (packings.fits.empty()) return;
+  std::printf("each packing alone:\n%6s %7s %7s %7s %7s %7s %7s %7s %8s %8s %8s %8s | series: %s\n", "seed", "A", "B",
+              "A_z", "B_z", "Fr_c0", "alpha", "Co_c0", "beta_Frc", "beta_N0", "dlt_Frc", "dlt_N0",
+              "variable, Fr_c exponent, N0 break and exponent");
+  for (std::size_t i = 0; i < packings.fits.size(); ++i) {
+    const fit::CohesiveFit& p = packings.fits[i];
+    std::printf("%6llu %7.4f %7.4f %7.4f %7.4f %7.2f %7.4f %7.3f %8.4f %8.4f %8.4f %8.4f |",
+                static_cast<unsigned long long>(packings.seeds[i]), p.A.value, p.B.value, p.A_z.value, p.B_z.value,
+                p.fr_c0.value, p.alpha.value, p.co_c0.value, p.beta_frc.value, p.beta_n0.value, p.delta_frc.value,
+                p.delta_n0.value);
+    for (const auto& s : p.series) {
+      if (s.fr_c && s.n0) {
+        std::printf(" %s %.3f, %.3g %.3f;", s.variable.c_str(), s.fr_c->exponent.value, s.n0->x_c.value, s.n0->exponent.value);
+      }
+    }
+    std::printf("\n");
+  }
+}
+
 int fit_wet_folders(const std::vector<std::string>& results, const std::vector<campaign::CampaignSpec>& specs,
-                    const std::vector<campaign::ImpactRecord>& records, const std::string& output, int bootstrap,
-                    const std::string& report_dir, const std::vector<std::string>& checks) {
-  const fit::CohesiveFit f = fit::fit_cohesive(records, bootstrap, specs.front().series.front().seed);
+                    const std::vector<campaign::ImpactRecord>& records, const RecordsByPacking& by_packing,
+                    const std::string& output, int bootstrap, const std::string& report_dir,
+                    const std::vector<std::string>& checks) {
+  fit::CohesiveFit f = fit::fit_cohesive(records, bootstrap, specs.front().series.front().seed);
+  const auto packings = fit_each_packing<fit::CohesiveFit>(by_packing, [](const auto& r) { return fit::fit_cohesive(r, 0); });
+  fit::add_packing_spread(f, packings.fits,
+                          {&fit::CohesiveFit::A, &fit::CohesiveFit::B, &fit::CohesiveFit::A_z, &fit::CohesiveFit::B_z,
+                           &fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::co_c0,
+                           &fit::CohesiveFit::beta_frc, &fit::CohesiveFit::beta_n0, &fit::CohesiveFit::delta_frc,
+                           &fit::CohesiveFit::delta_n0});
+  add_series_spread(f, packings);
   std::printf("%zu impacts on %zu beds, %zu rebounds, %d bootstrap refits\n", f.impacts, f.lines.size(), f.rebounds,
               f.bootstrap_samples);
   std::printf("per bed at %g deg:\n%10s %10s %18s %18s\n", f.theta_ref, "Co", "Omega", "Fr_c", "N0");
@@ -305,9 +364,9 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
       std::printf("%s\n", s.problem.c_str());
       continue;
     }
-    std::printf("break %.3g +- %.2g, Fr_c exponent %.3f +- %.3f; N0 break %.3g, exponent %.3f +- %.3f\n", s.fr_c->x_c.value,
-                s.fr_c->x_c.se_fit, s.fr_c->exponent.value, s.fr_c->exponent.se_fit, s.n0->x_c.value, s.n0->exponent.value,
-                s.n0->exponent.se_fit);
+    std::printf("break %.3g +- %.2g, Fr_c exponent %.3f +- %.3f; N0 break %.3g +- %.2g, exponent %.3f +- %.3f\n",
+                s.fr_c->x_c.value, s.fr_c->x_c.uncertainty(), s.fr_c->exponent.value, s.fr_c->exponent.uncertainty(),
+                s.n0->x_c.value, s.n0->x_c.uncertainty(), s.n0->exponent.value, s.n0->exponent.uncertainty());
   }
   std::printf("combined law (Eqs. 22-24):\n");
   print_common_rows(f.A, f.B, f.A_z, f.B_z, "Fr_c0", f.fr_c0, f.alpha);
@@ -319,13 +378,14 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
   for (const auto& [held, preferred] : f.at_bound) {
     std::printf("%s held at its bound 0 (the free fit preferred %.4g)\n", held.c_str(), preferred);
   }
+  print_packing_laws(packings);
   const std::string name = std::filesystem::path(output).stem().string();
   const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z);
   write_model(fit::moist_model_toml(name, f, events ? &*events : nullptr, specs, today()), output);
   std::printf("wrote %s\n", output.c_str());
   if (!report_dir.empty()) {
     std::filesystem::create_directories(report_dir);
-    write_cohesive_json(report_dir + "/fit.json", output, f);
+    write_cohesive_json(report_dir + "/fit.json", output, f, packings);
     run_report_script("sec4_report.py", results, report_dir, checks);
     if (events) {
       write_model_sample(report_dir + "/model-sample", output, records);
@@ -341,6 +401,7 @@ int fit_command(const std::vector<std::string>& results, const std::string& outp
                 const std::string& report_dir, const std::vector<std::string>& checks) {
   std::vector<campaign::CampaignSpec> specs;
   std::vector<campaign::ImpactRecord> records;
+  RecordsByPacking by_packing;
   for (const auto& folder : results) {
     const std::string campaign_copy = folder + "/campaign.toml";
     if (!std::filesystem::exists(campaign_copy)) {
@@ -350,14 +411,15 @@ int fit_command(const std::vector<std::string>& results, const std::string& outp
     spec.path = "calibration/campaigns/" + spec.name + ".toml";  // where the shipped campaign lives
     auto r = campaign::read_results(folder);
     if (r.empty()) throw campaign::CampaignError(folder + " holds no impacts");
+    add_records_by_packing(spec, r, by_packing);
     records.insert(records.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
     specs.push_back(std::move(spec));
   }
   const bool wet = std::any_of(specs.begin(), specs.end(), [](const auto& s) { return s.cohesive(); });
-  if (wet) return fit_wet_folders(results, specs, records, output, bootstrap, report_dir, checks);
+  if (wet) return fit_wet_folders(results, specs, records, by_packing, output, bootstrap, report_dir, checks);
   if (!checks.empty()) throw campaign::CampaignError("--check compares wet beds with a fitted cohesion law: the fit is dry");
   if (results.size() != 1) {
     throw campaign::CampaignError("a dry fit takes one results folder (several are fitted together only for wet beds)");
   }
-  return fit_dry_folder(results.front(), specs.front(), records, output, bootstrap, report_dir);
+  return fit_dry_folder(results.front(), specs.front(), records, by_packing, output, bootstrap, report_dir);
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace fit {
@@ -139,6 +140,49 @@ Result fit_combined(const CombinedLayout& layout, const Impacts& impacts, const 
   });
 }
 
+/// The combined law's least squares has several minima on these data (the threshold's and N0's breaks
+/// trade against each other): started from the series' values alone, the fit landed in one or another
+/// as the bootstrap changed the series' weights. It starts from those values, the paper's, and a grid
+/// of thresholds and breaks around each, and keeps the lowest sum of squares.
+Result fit_combined_best(const CombinedLayout& layout, const Impacts& impacts, const splash::ReboundLaw& rebound) {
+  std::vector<double> from_series, from_paper;
+  const splash::CohesionLaw& c = paper_cohesion;
+  for (const auto& p : layout.parameters) {
+    from_series.push_back(p.initial);
+    from_paper.push_back(p.name == "log_Fr_c0" ? std::log(12.0) : p.name == "log_alpha" ? std::log(0.6)
+                         : p.name == "log_Co_c0" ? std::log(c.co_c0) : p.name == "beta_Frc" ? c.beta_frc
+                         : p.name == "beta_N0" ? c.beta_n0 : p.name == "delta_Frc" ? c.delta_frc : c.delta_n0);
+  }
+  std::vector<std::vector<double>> starts;
+  for (const auto& base : {from_series, from_paper}) {
+    starts.push_back(base);
+    for (double fr_c0 : {10.0, 15.0, 20.0, 30.0}) {
+      for (double co_c0 : {1.0, 3.0, 10.0}) {
+        std::vector<double> start = base;
+        for (std::size_t i = 0; i < start.size(); ++i) {
+          if (layout.parameters[i].name == "log_Fr_c0") start[i] = std::log(fr_c0);
+          if (layout.parameters[i].name == "log_Co_c0") start[i] = std::log(co_c0);
+        }
+        starts.push_back(start);
+      }
+    }
+  }
+  std::optional<Result> best;
+  std::string failure;
+  for (const auto& start : starts) {
+    CombinedLayout from = layout;
+    for (std::size_t i = 0; i < start.size(); ++i) from.parameters[i].initial = start[i];
+    try {
+      Result r = fit_combined(from, impacts, rebound);
+      if (!best || r.chi2 < best->chi2) best = std::move(r);
+    } catch (const FitError& e) {  // a start from which the solver fails: the others decide
+      failure = e.what();
+    }
+  }
+  if (!best) throw FitError("the combined law (Eqs. 22-24) could not be fitted from any start: " + failure);
+  return *best;
+}
+
 }  // namespace
 
 CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int bootstrap, std::uint64_t seed) {
@@ -191,7 +235,7 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
     layout.parameters.push_back({"delta_N0", -omega_series->n0->exponent.value});
   }
   const splash::ReboundLaw rebound{out.A.value, out.B.value, out.A_z.value, out.B_z.value};
-  Result combined = fit_combined(layout, all, rebound);
+  Result combined = fit_combined_best(layout, all, rebound);
   // The law needs N0 not to rise with cohesion (beta_N0, delta_N0 >= 0) nor Fr_c to fall with it
   // (beta_Frc, delta_Frc >= 0): an exponent fitted below 0 is held at 0 and the rest refitted.
   for (;;) {  // until no bounded exponent is below 0 (holding one may push another below)
@@ -211,7 +255,11 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
                            : held.cohesion.delta_n0) = 0.0;
     layout.fixed = held.cohesion;
     layout.parameters.erase(layout.parameters.begin() + static_cast<std::ptrdiff_t>(violating));
-    combined = fit_combined(layout, all, rebound);
+    combined = fit_combined_best(layout, all, rebound);
+  }
+  // The bootstrap refits start from the minimum found: each resample's own nearby minimum.
+  for (std::size_t i = 0; i < layout.parameters.size(); ++i) {
+    layout.parameters[i].initial = combined.value[static_cast<Eigen::Index>(i)];
   }
   const auto combined_sd = bootstrap_spread(all, bootstrap, seed + 1000003, [&](const Impacts& s) {
     const Result r = fit_combined(layout, s, rebound);

@@ -64,9 +64,13 @@ def broken(law, x):
     return np.where(x <= xc, p, p * (x / xc) ** k)
 
 
+def se(est):
+    """The error the model file records: the largest of the fit's, the bootstrap's and the packings'."""
+    return max(est["se_fit"], est["se_bootstrap"], est.get("se_packings", 0.0))
+
+
 def fmt(est, digits=3):
-    err = max(est["se_fit"], est["se_bootstrap"])
-    return f"{est['value']:.{digits}g} +- {err:.2g}"
+    return f"{est['value']:.{digits}g} +- {se(est):.2g}"
 
 
 def lines_of(fit, variable, fixed):
@@ -126,7 +130,7 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
     x = np.array([l[key] for l in lines])
     fig, ax = plt.subplots(figsize=(6, 4.5))
     inset = ax.inset_axes([0.12, 0.55, 0.35, 0.38])
-    err = lambda l, k: max(l[k]["se_fit"], l[k]["se_bootstrap"])  # noqa: E731
+    err = lambda l, k: se(l[k])  # noqa: E731
     ax.errorbar(x, [l["Fr_c"]["value"] for l in lines], yerr=[err(l, "Fr_c") for l in lines], fmt="o", color="C0",
                 capsize=2, label="this DEM, per bed")
     inset.errorbar(x, [l["N0"]["value"] for l in lines], yerr=[err(l, "N0") for l in lines], fmt="o", ms=3, color="C0")
@@ -251,6 +255,25 @@ def check_figure(checks, law, theta, path):
     return rows
 
 
+def packing_rows(fit):
+    """Each packing's own fit (no bootstrap): the combined law and the series' exponents."""
+    if not fit.get("packings"):
+        return []
+    keys = ["A", "B", "Fr_c0", "alpha", "Co_c0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"]
+    md = ["", "## Each packing alone", "",
+          "| seed | impacts | " + " | ".join(keys) + " | beta1 | Co_c (N0) | beta2 | delta2 |",
+          "|" + "---|" * (len(keys) + 6)]
+    for p in fit["packings"]:
+        cells = [f"{p[k]['value']:.3g}" for k in keys]
+        by_variable = {s["variable"]: s for s in p["series"] if s["Fr_c"] and s["N0"]}
+        co, om = by_variable.get("Co"), by_variable.get("Omega")
+        cells += [fmt(co["Fr_c"]["exponent"]) if co else "-", f"{co['N0']['x_c']['value']:.3g}" if co else "-",
+                  f"{-co['N0']['exponent']['value']:.3g} +- {se(co['N0']['exponent']):.2g}" if co else "-",
+                  f"{-om['N0']['exponent']['value']:.3g} +- {se(om['N0']['exponent']):.2g}" if om else "-"]
+        md.append(f"| {p['seed']} | {p['impacts']} | " + " | ".join(cells) + " |")
+    return md
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--results", action="append", required=True, help="a results folder (repeatable)")
@@ -292,7 +315,8 @@ def main():
 
     md = [f"# Wet-bed fit: {fit['model']}", "",
           f"{fit['impacts']} impacts, {fit['rebounds']} rebounds, {fit['bootstrap_samples']} bootstrap refits. "
-          "Errors: the larger of the fit's and the bootstrap's standard errors.", "",
+          "Errors: the largest of the fit's and the bootstrap's standard errors and, for an ensemble of three "
+          "packings or more, the spread of the packings' own fits over the square root of their number.", "",
           f"## Per bed, at {theta:g} deg (Eq. 10)", "",
           "| Co | Omega | impacts | Fr_c | N0 | Fr_c, energetic estimate (Eq. 31) |", "|---|---|---|---|---|---|"]
     for l in fit["lines"]:
@@ -308,12 +332,12 @@ def main():
             md += [f"| {name} | Co_c (from Fr_c) | {fmt(s['Fr_c']['x_c'])} | 5 |",
                    f"| {name} | Co_c (from N0) | {fmt(s['N0']['x_c'])} | 5 |",
                    f"| {name} | beta1 | {fmt(s['Fr_c']['exponent'])} | 0.40 |",
-                   f"| {name} | beta2 | {-s['N0']['exponent']['value']:.3g} +- {max(s['N0']['exponent']['se_fit'], s['N0']['exponent']['se_bootstrap']):.2g} | 0.45 |"]
+                   f"| {name} | beta2 | {-s['N0']['exponent']['value']:.3g} +- {se(s['N0']['exponent']):.2g} | 0.45 |"]
         else:
             md += [f"| {name} | Omega_c (from Fr_c) | {fmt(s['Fr_c']['x_c'])} | 1e-4 |",
                    f"| {name} | Omega_c (from N0) | {fmt(s['N0']['x_c'])} | 1e-4 |",
                    f"| {name} | delta1 | {fmt(s['Fr_c']['exponent'])} | 0.125 |",
-                   f"| {name} | delta2 | {-s['N0']['exponent']['value']:.3g} +- {max(s['N0']['exponent']['se_fit'], s['N0']['exponent']['se_bootstrap']):.2g} | 0.11 |"]
+                   f"| {name} | delta2 | {-s['N0']['exponent']['value']:.3g} +- {se(s['N0']['exponent']):.2g} | 0.11 |"]
     md += ["", "## The combined law (Eqs. 22-24), fitted to every impact", "", "| parameter | this DEM | paper |", "|---|---|---|"]
     rows = [("A", "0.87"), ("B", "0.72"), ("A_z", "0.30"), ("B_z", "0.15"), ("Fr_c0", "12"), ("alpha", "0.61"),
             ("Co_c0", "5"), ("beta_Frc", "0.4 (beta)"), ("beta_N0", "0.4 (beta)"), ("delta_Frc", "0.125 (delta)"),
@@ -325,6 +349,7 @@ def main():
             md.append(f"| {key} | 0 (held at its bound; the free fit preferred {fit['at_bound'][key]:.3g}) | {paper} |")
             continue
         md.append(f"| {key} | {'(not constrained: the paper' + chr(39) + 's)' if kept else fmt(fit[key])} | {paper} |")
+    md += packing_rows(fit)
     if check_rows:
         md += ["", "## Beds not fitted on (Fig. 10)", "", "| Co | Omega | Fr | N_ej, DEM | N_ej, predicted |", "|---|---|---|---|---|"]
         md += [f"| {c:g} | {o:g} | {fr:g} | {m:.2f} +- {se:.2f} | {p:.2f} |" for c, o, fr, m, se, p in check_rows]

@@ -31,6 +31,7 @@ gtest_discover_tests(test_broken_power_law DISCOVERY_TIMEOUT 30)
 
 add_executable(test_cohesive_fit test_cohesive_fit.cpp)
 target_link_libraries(test_cohesive_fit PRIVATE splash_fit GTest::gtest_main)
+target_compile_definitions(test_cohesive_fit PRIVATE SPLASH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cohesive_fit DISCOVERY_TIMEOUT 30)
 
 add_executable(test_family_fit test_family_fit.cpp)

@@ -1,6 +1,8 @@
 // The Section IV fit (calibration/fit/cohesive_fit): per-bed lines, the series' broken power laws and
-// the combined law of Eqs. 22-24, recovered from synthetic impacts drawn from known laws.
+// the combined law of Eqs. 22-24, recovered from synthetic impacts drawn from known laws; and the
+// combined law's fit to this project's committed DEM results, which must not depend on the bootstrap.
 #include "fit/cohesive_fit.hpp"
+#include "campaign/results.hpp"
 
 #include <splash/laws.hpp>
 
@@ -128,6 +130,25 @@ TEST(CohesiveFit, ADryOnlyCampaignKeepsThePapersCohesionLaw) {
   EXPECT_EQ(f.co_c0.value, 5.0);
   EXPECT_EQ(f.co_c0.se_fit, 0.0);
   EXPECT_LT(z_of(f.fr_c0, 12.0), 3.0);
+}
+
+TEST(CohesiveFit, CombinedLawOfTheDemDoesNotDependOnTheBootstrap) {
+  // On seed 1's Sec. IV campaigns the combined law's least squares has several minima; started only
+  // from the series' fits, whose weights include bootstrap errors, it found Fr_c0 = 23.6 without a
+  // bootstrap and 15.6 with 200 refits. The fit now starts from several points and keeps the lowest.
+  std::vector<campaign::ImpactRecord> records;
+  for (const char* name : {"paper-sec4-co", "paper-sec4-omega", "paper-sec4-threshold"}) {
+    auto r = campaign::read_results(std::string(SPLASH_SOURCE_DIR) + "/results/" + name);
+    ASSERT_FALSE(r.empty()) << name;
+    records.insert(records.end(), r.begin(), r.end());
+  }
+  const fit::CohesiveFit plain = fit::fit_cohesive(records, 0), bootstrapped = fit::fit_cohesive(records, 20);
+  EXPECT_EQ(bootstrapped.bootstrap_samples, 20);
+  for (auto member : {&fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::co_c0,
+                      &fit::CohesiveFit::beta_frc, &fit::CohesiveFit::beta_n0, &fit::CohesiveFit::delta_frc,
+                      &fit::CohesiveFit::delta_n0}) {
+    EXPECT_NEAR((bootstrapped.*member).value, (plain.*member).value, 1e-6 * (1.0 + std::fabs((plain.*member).value)));
+  }
 }
 
 }  // namespace

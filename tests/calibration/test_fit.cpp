@@ -139,6 +139,42 @@ TEST(Fit, BootstrapErrorsAgreeWithTheFitsErrors) {
   EXPECT_EQ(f.slopes.front().theta_deg, 10.0);
 }
 
+TEST(Fit, PackingSpreadIsTheStandardErrorOfThePackingsMean) {
+  // Three packings' alpha 1, 2, 4: sample sd sqrt(7/3), over sqrt(3): sqrt(7)/3.
+  std::vector<fit::DryFit> packings(3);
+  for (std::size_t i = 0; i < 3; ++i) packings[i].alpha.value = double(1 << i);
+  fit::DryFit ensemble;
+  EXPECT_TRUE(fit::add_packing_spread(ensemble, packings, {&fit::DryFit::alpha}));
+  EXPECT_NEAR(ensemble.alpha.se_packings, std::sqrt(7.0) / 3.0, 1e-15);
+  EXPECT_EQ(ensemble.A.se_packings, 0.0);  // not listed
+  EXPECT_EQ(ensemble.alpha.uncertainty(), ensemble.alpha.se_packings);
+  packings.pop_back();  // two packings give no spread worth the name
+  fit::DryFit two;
+  EXPECT_FALSE(fit::add_packing_spread(two, packings, {&fit::DryFit::alpha}));
+  EXPECT_EQ(two.alpha.se_packings, 0.0);
+}
+
+TEST(Fit, PackingSpreadFindsPackingsThatDiffer) {
+  // Four packings whose true A differs (sd 0.0258): the spread of their fits recovers it within the
+  // scatter of a four-point standard deviation (a factor of two), while each fit's own se is 3x smaller.
+  std::vector<fit::DryFit> packings;
+  std::vector<campaign::ImpactRecord> pooled;
+  for (int k = 0; k < 4; ++k) {
+    Truth t;
+    t.A = 0.85 + 0.02 * k;
+    auto r = synthetic(t, 100 + k);
+    packings.push_back(fit::fit_dry(r, 0));
+    pooled.insert(pooled.end(), r.begin(), r.end());
+  }
+  fit::DryFit ensemble = fit::fit_dry(pooled, 0);
+  ASSERT_TRUE(fit::add_packing_spread(ensemble, packings, {&fit::DryFit::A}));
+  const double truth = 0.02 * std::sqrt(5.0 / 3.0) / 2.0;  // sd of 0.85..0.91 over sqrt(4)
+  EXPECT_GT(ensemble.A.se_packings, 0.5 * truth);
+  EXPECT_LT(ensemble.A.se_packings, 2.0 * truth);
+  EXPECT_GT(ensemble.A.se_packings, 3.0 * ensemble.A.se_fit);
+  EXPECT_NEAR(ensemble.A.value, 0.88, 3.0 * ensemble.A.se_packings);
+}
+
 TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
   const fit::DryFit f = fit::fit_dry(synthetic(Truth{}, 3), 20);
   campaign::CampaignSpec spec = campaign::parse_campaign(
