@@ -20,19 +20,28 @@ constexpr double radians_per_degree = half_pi / 90.0;
 struct TruncatedMoments {
   double m1, m2, m3, m4;
 };
-inline TruncatedMoments truncated_normal_moments(double mu, double sigma, double lo, double hi) {
-  constexpr double inv_sqrt_2pi = 0.39894228040143267794, inv_sqrt2 = 0.70710678118654752440;
-  const double a = (lo - mu) / sigma, b = (hi - mu) / sigma;
-  const double pa = inv_sqrt_2pi * std::exp(-0.5 * a * a), pb = inv_sqrt_2pi * std::exp(-0.5 * b * b);
-  // Phi(b) - Phi(a) from whichever tail keeps its digits.
-  const double mass = a > 0.0 ? 0.5 * (std::erfc(a * inv_sqrt2) - std::erfc(b * inv_sqrt2))
-                              : 0.5 * (std::erfc(-b * inv_sqrt2) - std::erfc(-a * inv_sqrt2));
-  const double ea = sigma * pa / mass, eb = sigma * pb / mass;  // the ends' terms, lo^(k-1) and hi^(k-1) apart
+inline TruncatedMoments truncated_moments_of_ends(double mu, double sigma, double lo, double hi, double phi_a,
+                                                  double phi_b, double mass) {
+  const double ea = sigma * phi_a / mass, eb = sigma * phi_b / mass;  // the ends' terms, lo^(k-1) and hi^(k-1) apart
   const double m1 = mu + ea - eb;
   const double m2 = mu * m1 + sigma * sigma + lo * ea - hi * eb;
   const double m3 = mu * m2 + 2.0 * sigma * sigma * m1 + lo * lo * ea - hi * hi * eb;
   const double m4 = mu * m3 + 3.0 * sigma * sigma * m2 + lo * lo * lo * ea - hi * hi * hi * eb;
   return {m1, m2, m3, m4};
+}
+
+/// With the lower end's terms known (`lower` = normal_end(a), a <= 0).
+inline TruncatedMoments truncated_normal_moments(double mu, double sigma, double lo, double hi, NormalEnd lower) {
+  const NormalEnd upper = normal_end((hi - mu) / sigma);
+  return truncated_moments_of_ends(mu, sigma, lo, hi, lower.density, upper.density, upper.cdf - lower.cdf);
+}
+
+inline TruncatedMoments truncated_normal_moments(double mu, double sigma, double lo, double hi) {
+  const double a = (lo - mu) / sigma;
+  if (a <= 0.0) return truncated_normal_moments(mu, sigma, lo, hi, normal_end(a));
+  // Both ends in the upper tail: the mass from 1 - Phi, by the ends mirrored, keeps its digits.
+  const NormalEnd la = normal_end(-a), lb = normal_end(-(hi - mu) / sigma);
+  return truncated_moments_of_ends(mu, sigma, lo, hi, la.density, lb.density, la.cdf - lb.cdf);
 }
 
 /// The families' parameters at one impact (angles in radians).
@@ -66,7 +75,8 @@ inline ImpactCentres impact_centres(const ModelData& model, double fr, double th
   c.rebound_probability = 1.0 / (1.0 + std::exp(-predict(laws.rebound_logit, ln_fr, s, chi)));
   c.e_mean = e;
   c.e_sd = laws.e_cv * e;
-  c.e = c.e_sd > 0.0 ? truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0) : TruncatedMoments{e, e * e, e * e * e, e * e * e * e};
+  c.e = c.e_sd > 0.0 ? truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0, model.e_floor)
+                     : TruncatedMoments{e, e * e, e * e * e, e * e * e * e};
   c.energy_left_mean = c.rebound_probability * (1.0 - c.e.m2) + (1.0 - c.rebound_probability);
   c.rebound_angle = predict(laws.rebound_angle_deg, ln_fr, s, chi) * radians_per_degree;
   c.rebound_angle_sd = laws.rebound_angle_sd_deg * radians_per_degree;

@@ -14,6 +14,16 @@ struct SinCos {
   double sin, cos;
 };
 
+/// The standard normal's density phi(z) and cdf Phi(z) at one point (the cdf through erfc, which keeps
+/// its digits for z < 0): the terms a truncation end contributes to a truncated normal's moments.
+struct NormalEnd {
+  double density, cdf;
+};
+inline NormalEnd normal_end(double z) {
+  constexpr double inv_sqrt_2pi = 0.39894228040143267794, inv_sqrt2 = 0.70710678118654752440;
+  return {inv_sqrt_2pi * std::exp(-0.5 * z * z), 0.5 * std::erfc(-z * inv_sqrt2)};
+}
+
 /// sin and cos of x in [-pi/4, pi/4] by their Taylor series, truncated where the next term is below
 /// 1e-17. Written without calls or branches so that batched loops vectorise: libm's sin is a call per
 /// element and was the cost of a whole evaluation (docs/performance.md).

@@ -265,6 +265,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.ejecta = read_ejecta(root);
   data.cohesion = read_cohesion(root);
   data.distributions = read_distributions(root);
+  if (data.distributions) data.e_floor = normal_end(-1.0 / data.distributions->e_cv);
   data.range = read_range(root);
   // The mean restitution may not exceed 1 anywhere in the calibrated range; e(theta) = A - B sin(theta)
   // is largest at the lowest angle.

@@ -30,6 +30,9 @@ struct ModelData {
   EjectaLaw ejecta;
   std::optional<CohesionLaw> cohesion;
   std::optional<EventLaws> distributions;  ///< the [distributions] section: what sampling needs
+  /// e's truncation at 0, standardised, is -1 / e_cv at every impact (e's sd is e_cv times its centre):
+  /// its terms are the model's constants, computed once here instead of at every event.
+  NormalEnd e_floor;
   std::vector<std::pair<std::string, double>> uncertainties;  ///< key path -> standard error
 };
 

@@ -35,6 +35,18 @@ struct Ziggurat {
 
 const Ziggurat ziggurat;
 
+/// 1 / k for the Poisson search (k < size covers a mean below 30 but in rare draws).
+struct Reciprocals {
+  static constexpr int size = 128;
+  double of[size];
+  Reciprocals() {
+    of[0] = 0.0;
+    for (int k = 1; k < size; ++k) of[k] = 1.0 / k;
+  }
+};
+
+const Reciprocals reciprocals;
+
 }  // namespace
 
 namespace detail {
@@ -79,11 +91,14 @@ double standard_gamma(double shape, Generator& g) {
 double poisson(double mu, Generator& g) {
   if (mu == 0.0) return 0.0;
   if (mu < 30.0) {
-    double p = std::exp(-mu), cumulative = p, k = 0.0;
+    // The search's steps multiply by mu / k: by the reciprocals' table, since a division per step
+    // would be the longest chain of a splash event's draw.
+    double p = std::exp(-mu), cumulative = p;
     const double u = g.uniform();
+    int k = 0;
     while (u > cumulative && p > 0.0) {
-      k += 1.0;
-      p *= mu / k;
+      ++k;
+      p *= k < reciprocals.size ? mu * reciprocals.of[k] : mu / k;
       cumulative += p;
     }
     return k;
