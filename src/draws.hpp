@@ -1,20 +1,61 @@
-// The library's unchecked draws (sampling.cpp), shared by the public samplers and the splash-event
+// The library's unchecked draws, shared by the public samplers (sampling.cpp) and the splash-event
 // sampler (event.cpp), which check their parameters once per model or per impact instead of per draw.
+// The common paths of the normal draws are inline: a splash event takes some eight of them, and the
+// call was a tenth of its cost (docs/performance.md); the rare paths stay in sampling.cpp.
 #ifndef SPLASH_SRC_DRAWS_HPP
 #define SPLASH_SRC_DRAWS_HPP
 
 #include <splash/sampling.hpp>
 
+#include <cstdint>
+
 namespace splash::detail {
 
-/// Standard normal by the ziggurat.
-double standard_normal(Generator& g);
+/// The ziggurat of Marsaglia and Tsang (2000) for the standard normal, 256 layers of equal area under
+/// f(x) = exp(-x^2 / 2): layer i spans [0, x[i]] (x[0] for the base with its tail, x[1] = r, x[256] = 0).
+struct Ziggurat {
+  static constexpr int layers = 256;
+  static constexpr double r = 3.6541528853610088;  // where the base layer's tail begins
+  static constexpr double v = 0.00492867323399;    // the area of each layer
+  double x[layers + 1];
+  double f[layers + 1];  // exp(-x^2 / 2) at each x
+  Ziggurat();
+};
+extern const Ziggurat ziggurat;
+
+/// The draws that fall outside layer i's rectangle: the wedge under the curve or the base's tail, and
+/// a fresh draw when the wedge rejects. `z` is the draw's magnitude, `sign` its sign.
+double standard_normal_outside(Generator& g, int i, double sign, double z);
+
+/// Standard normal by the ziggurat: 99 % of draws cost one 64-bit draw and a compare.
+inline double standard_normal(Generator& g) {
+  const std::uint64_t bits = g.next();
+  const int i = static_cast<int>(bits & 0xFF);
+  const double sign = (bits & 0x100) ? -1.0 : 1.0;
+  const double u = static_cast<double>(bits >> 11) * 0x1.0p-53;  // [0, 1), independent of i and sign
+  const double z = u * ziggurat.x[i];
+  if (z < ziggurat.x[i + 1]) return sign * z;  // inside the rectangle below the next layer
+  return standard_normal_outside(g, i, sign, z);
+}
+
 /// Gamma(shape, 1), shape > 0.
 double standard_gamma(double shape, Generator& g);
 /// Poisson of mean mu >= 0.
 double poisson(double mu, Generator& g);
-/// Normal(mu, sigma) truncated to [lo, hi], lo < hi.
-double truncated_normal(double mu, double sigma, double lo, double hi, Generator& g);
+
+/// Normal(mu, sigma) truncated to [lo, hi] by the inverse cdf: where rejection has missed eight times.
+double truncated_normal_by_inversion(double mu, double sigma, double lo, double hi, Generator& g);
+
+/// Normal(mu, sigma) truncated to [lo, hi], lo < hi. Draws of the parent normal, kept when inside:
+/// cheap when the truncation keeps much of the mass (a restitution coefficient in [0, 1], an angle in
+/// [0, 180]). After eight misses the mass is small, and the inverse cdf takes over (exact at any mass).
+inline double truncated_normal(double mu, double sigma, double lo, double hi, Generator& g) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const double x = mu + sigma * standard_normal(g);
+    if (x >= lo && x <= hi) return x;
+  }
+  return truncated_normal_by_inversion(mu, sigma, lo, hi, g);
+}
 
 }  // namespace splash::detail
 

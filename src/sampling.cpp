@@ -15,26 +15,6 @@ std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-/// The ziggurat of Marsaglia and Tsang (2000) for the standard normal, 256 layers of equal area v under
-/// f(x) = exp(-x^2 / 2): layer i spans [0, x[i]] (x[0] = v / f(r) for the base with its tail, x[1] = r,
-/// x[256] = 0). Built once from these two constants; 99 % of draws cost one 64-bit draw and a compare.
-struct Ziggurat {
-  static constexpr int layers = 256;
-  static constexpr double r = 3.6541528853610088;  // where the base layer's tail begins
-  static constexpr double v = 0.00492867323399;    // the area of each layer
-  double x[layers + 1];
-  double f[layers + 1];  // exp(-x^2 / 2) at each x
-  Ziggurat() {
-    x[0] = v / std::exp(-0.5 * r * r);
-    x[1] = r;
-    for (int i = 1; i < layers - 1; ++i) x[i + 1] = std::sqrt(-2.0 * std::log(v / x[i] + std::exp(-0.5 * x[i] * x[i])));
-    x[layers] = 0.0;
-    for (int i = 0; i <= layers; ++i) f[i] = std::exp(-0.5 * x[i] * x[i]);
-  }
-};
-
-const Ziggurat ziggurat;
-
 /// 1 / k for the Poisson search (k < size covers a mean below 30 but in rare draws).
 struct Reciprocals {
   static constexpr int size = 128;
@@ -51,25 +31,29 @@ const Reciprocals reciprocals;
 
 namespace detail {
 
-double standard_normal(Generator& g) {
-  for (;;) {
-    const std::uint64_t bits = g.next();
-    const int i = static_cast<int>(bits & 0xFF);
-    const double sign = (bits & 0x100) ? -1.0 : 1.0;
-    const double u = static_cast<double>(bits >> 11) * 0x1.0p-53;  // [0, 1), independent of i and sign
-    const double z = u * ziggurat.x[i];
-    if (z < ziggurat.x[i + 1]) return sign * z;  // inside the rectangle below the next layer
-    if (i == 0) {
-      // The tail beyond r (Marsaglia 1964): r + a with a exponential, accepted with exp(-a^2 / 2).
-      for (;;) {
-        const double a = -std::log(g.uniform()) / Ziggurat::r, b = -std::log(g.uniform());
-        if (b + b > a * a) return sign * (Ziggurat::r + a);
-      }
+// Built once from r and v.
+Ziggurat::Ziggurat() {
+  x[0] = v / std::exp(-0.5 * r * r);
+  x[1] = r;
+  for (int i = 1; i < layers - 1; ++i) x[i + 1] = std::sqrt(-2.0 * std::log(v / x[i] + std::exp(-0.5 * x[i] * x[i])));
+  x[layers] = 0.0;
+  for (int i = 0; i <= layers; ++i) f[i] = std::exp(-0.5 * x[i] * x[i]);
+}
+
+const Ziggurat ziggurat;
+
+double standard_normal_outside(Generator& g, int i, double sign, double z) {
+  if (i == 0) {
+    // The tail beyond r (Marsaglia 1964): r + a with a exponential, accepted with exp(-a^2 / 2).
+    for (;;) {
+      const double a = -std::log(g.uniform()) / Ziggurat::r, b = -std::log(g.uniform());
+      if (b + b > a * a) return sign * (Ziggurat::r + a);
     }
-    // The wedge between the layer's rectangle and the curve.
-    const double y = ziggurat.f[i + 1] + g.uniform() * (ziggurat.f[i] - ziggurat.f[i + 1]);
-    if (y < std::exp(-0.5 * z * z)) return sign * z;
   }
+  // The wedge between the layer's rectangle and the curve.
+  const double y = ziggurat.f[i + 1] + g.uniform() * (ziggurat.f[i] - ziggurat.f[i + 1]);
+  if (y < std::exp(-0.5 * z * z)) return sign * z;
+  return standard_normal(g);
 }
 
 /// Gamma(shape, 1) by Marsaglia and Tsang (2000); shape < 1 through Gamma(shape + 1) U^(1/shape).
@@ -118,14 +102,7 @@ double poisson(double mu, Generator& g) {
   }
 }
 
-double truncated_normal(double mu, double sigma, double lo, double hi, Generator& g) {
-  // Draws of the parent normal, kept when inside [lo, hi]: cheap when the truncation keeps much of the
-  // mass (a restitution coefficient in [0, 1], an angle in [0, 180]). After eight misses the mass is
-  // small, and the inverse cdf of a uniform draw takes over (exact at any mass, ten times the cost).
-  for (int attempt = 0; attempt < 8; ++attempt) {
-    const double x = mu + sigma * standard_normal(g);
-    if (x >= lo && x <= hi) return x;
-  }
+double truncated_normal_by_inversion(double mu, double sigma, double lo, double hi, Generator& g) {
   return quantile(TruncatedNormal{mu, sigma, lo, hi}, g.uniform());
 }
 
