@@ -51,17 +51,42 @@ inline double sin_impact_angle(double theta) {
   return upper ? r.cos : r.sin;
 }
 
-/// sin and cos of a direction above the bed, an angle in [0, pi] from the horizontal (a sampled rebound
-/// or ejectum), each reduced once to [-pi/4, pi/4]: the angle, angle - pi/2 or pi - angle.
-inline SinCos sincos_half_turn(double angle) {
-  constexpr double pi_4 = 0.78539816339744830962, three_pi_4 = 2.35619449019234492885;
-  if (angle <= pi_4) return sincos_reduced(angle);
-  if (angle <= three_pi_4) {
-    const SinCos r = sincos_reduced((angle - pi_2_hi) - pi_2_lo);
-    return {r.cos, -r.sin};
+/// sin and cos at the 257 angles k pi / 256 of [0, pi], each from libm at the exact angle (k times a
+/// 40-bit part of pi / 256, exact, plus the rest by the first-order term): the nodes of
+/// sincos_half_turn.
+struct DirectionTable {
+  static constexpr int steps = 256;
+  static constexpr double step_hi = 0.012271846303079315;  // pi / 256 to 40 bits: k step_hi is exact
+  static constexpr double step_lo = (pi_hi / steps - step_hi) + pi_lo / steps;
+  double sin[steps + 1], cos[steps + 1];
+  DirectionTable() {
+    for (int k = 0; k <= steps; ++k) {
+      const double hi = k * step_hi, lo = k * step_lo;
+      sin[k] = std::sin(hi) + std::cos(hi) * lo;
+      cos[k] = std::cos(hi) - std::sin(hi) * lo;
+    }
   }
-  const SinCos r = sincos_reduced((pi_hi - angle) + pi_lo);
-  return {r.sin, -r.cos};
+};
+
+inline const DirectionTable& direction_table() {
+  static const DirectionTable table;
+  return table;
+}
+
+/// sin and cos of a direction above the bed, an angle in [0, pi] from the horizontal (a sampled rebound
+/// or ejectum): the nearest node k pi / 256 from the table, and the angle-addition formulas with the
+/// remainder d (|d| <= pi / 512, where sin d and cos d - 1 need three terms each). No branches (the
+/// reduction to [-pi/4, pi/4] had three, on a random angle) and a third of sincos_reduced's operations:
+/// a splash event takes six of these.
+inline SinCos sincos_half_turn(double angle) {
+  const DirectionTable& t = direction_table();
+  const int k = static_cast<int>(angle * (DirectionTable::steps / pi_hi) + 0.5);
+  const double d = (angle - k * DirectionTable::step_hi) - k * DirectionTable::step_lo;
+  const double d2 = d * d;
+  const double sin_d = d + d * d2 * (-1.0 / 6 + d2 * (1.0 / 120 - d2 * (1.0 / 5040)));
+  const double cos_d_minus_1 = d2 * (-0.5 + d2 * (1.0 / 24 - d2 * (1.0 / 720)));
+  const double s = t.sin[k], c = t.cos[k];
+  return {s + (s * cos_d_minus_1 + c * sin_d), c + (c * cos_d_minus_1 - s * sin_d)};
 }
 
 /// Eq. 8 in terms of sin(theta).

@@ -34,17 +34,22 @@ int ulps(double mine, double ref, double scale) {
   return static_cast<int>(std::lround(std::fabs(mine - ref) / unit));
 }
 
-TEST(Kernels, DirectionSineAndCosineWithinTwoUlpsOfLibm) {
-  // The sampler's directions (a rebound, an ejectum) over [0, pi]: sin and cos within 2 ulp of glibc
-  // (relative, down to values of 1e-3; below, 2 ulp of 1e-3).
+TEST(Kernels, DirectionSineAndCosineWithinThreeUlpsOfLibm) {
+  // The sampler's directions (a rebound, an ejectum) over [0, pi], by the table's nodes and the
+  // angle-addition formulas: sin and cos within 3 ulp of glibc (relative, down to values of 1e-3;
+  // below, 3 ulp of 1e-3). The worst is where a node's value lies a binade above the result.
   const int n = 1'000'000;
+  int worst = 0;
   for (int i = 0; i <= n; ++i) {
     const double angle = 2.0 * splash::detail::half_pi * i / n;
     const splash::detail::SinCos sc = splash::detail::sincos_half_turn(angle);
-    ASSERT_LE(ulps(sc.sin, std::sin(angle), 1e-3), 2) << "sin, angle = " << angle;
-    ASSERT_LE(ulps(sc.cos, std::cos(angle), 1e-3), 2) << "cos, angle = " << angle;
+    const int off = std::max(ulps(sc.sin, std::sin(angle), 1e-3), ulps(sc.cos, std::cos(angle), 1e-3));
+    worst = std::max(worst, off);
+    ASSERT_LE(off, 3) << "angle = " << angle;
   }
+  RecordProperty("worst_ulps", worst);
   EXPECT_EQ(splash::detail::sincos_half_turn(0.0).cos, 1.0);
+  EXPECT_EQ(splash::detail::sincos_half_turn(0.0).sin, 0.0);
   EXPECT_EQ(splash::detail::sincos_half_turn(2.0 * splash::detail::half_pi).cos, -1.0);
 }
 
