@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 namespace fit {
@@ -114,6 +115,7 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
                        const std::string& date) {
   double fr_lo = HUGE_VAL, fr_hi = -HUGE_VAL, th_lo = HUGE_VAL, th_hi = -HUGE_VAL;
   double co_lo = HUGE_VAL, co_hi = -HUGE_VAL, om_lo = HUGE_VAL, om_hi = -HUGE_VAL, kn_lo = HUGE_VAL, kn_hi = -HUGE_VAL;
+  std::set<std::uint64_t> seeds;
   for (const auto& s : specs) {
     fr_lo = std::min(fr_lo, s.fr_range().first);
     fr_hi = std::max(fr_hi, s.fr_range().second);
@@ -127,7 +129,15 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
       om_hi = std::max(om_hi, b.cohesion.omega);
       kn_lo = std::min(kn_lo, b.k_n);
       kn_hi = std::max(kn_hi, b.k_n);
+      seeds.insert(b.packing_seed);
     }
+  }
+  // One packing: its seed; an ensemble: the list (the provenance a reader needs to redo the pours).
+  std::string packing = "packing_seed = " + std::to_string(*seeds.begin());
+  if (seeds.size() > 1) {
+    packing = "packing_seeds = [";
+    for (auto it = seeds.begin(); it != seeds.end(); ++it) packing += (it == seeds.begin() ? "" : ", ") + std::to_string(*it);
+    packing += "]";
   }
   const std::string names = join(specs, [](const auto& s) { return s.name; });
   const std::string paths = join(specs, [](const auto& s) { return s.path; });
@@ -158,7 +168,7 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
     << "k_n = " << num(kn_lo) << (kn_hi > kn_lo ? "\nk_n_max = " + num(kn_hi) + "  # raised to keep K = k_n / Gamma >= 5e3" : "")
     << "\ndt = " << num(first.beds.front().dt) << "\ne_n = " << num(p.dem.e_n) << "\nmu = " << num(first.beds.front().mu)
     << "\nbox_width = " << num(p.width) << "\nfill_height = " << num(p.fill_height) << "\nmin_diameter = "
-    << num(p.min_diameter) << "\nmax_diameter = " << num(p.max_diameter) << "\npacking_seed = " << p.seed << "\n\n"
+    << num(p.min_diameter) << "\nmax_diameter = " << num(p.max_diameter) << "\n" << packing << "\n\n"
     << "[rebound]  # Eqs. 8-9\n"
     << "A = " << num(f.A.value) << "\nB = " << num(f.B.value) << "\nA_z = " << num(f.A_z.value) << "\nB_z = "
     << num(f.B_z.value) << "\n\n"

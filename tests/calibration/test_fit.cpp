@@ -194,6 +194,17 @@ TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
   }
   EXPECT_TRUE(has_hash);
   EXPECT_TRUE(has_kn);
+  // An ensemble of pours names every packing, not only the first.
+  const campaign::CampaignSpec ensemble = campaign::parse_campaign(
+      "schema = \"splash-campaign/1\"\nname = \"synthetic\"\n[packing]\nseed = [3, 1, 2]\n[impacts]\nFr = [5, 80]\n"
+      "theta_deg = [10, 90]\n", "synthetic.toml");
+  const splash::Model e = splash::Model::from_toml(fit::dry_model_toml("dem2d-test", f, nullptr, ensemble, "2026-12-13"), "e.toml");
+  std::string seeds;
+  for (const auto& [k, v] : e.source().details) {
+    if (k == "dem.packing_seeds") seeds = v;
+    EXPECT_NE(k, "dem.packing_seed");
+  }
+  EXPECT_EQ(seeds, "[ 1, 2, 3 ]");
 }
 
 }  // namespace
