@@ -113,10 +113,12 @@ inline double linear_ejecta(double n0, double fr, double fr_c) {
 
 /// Eq. 24. A threshold that does not rise with Co (beta_frc = 0) leaves the break to N0's exponents;
 /// with neither, Co changes nothing: no break.
+inline double n0_break(const CohesionLaw& law) { return law.co_c0_n0 > 0.0 ? law.co_c0_n0 : law.co_c0; }
+
 inline double critical_cohesion(const CohesionLaw& law, double omega) {
   if (omega <= 0.0) return std::numeric_limits<double>::infinity();
   if (law.beta_frc > 0.0) return law.co_c0 * std::pow(omega / law.omega0, -law.delta_frc / law.beta_frc);
-  if (law.beta_n0 > 0.0) return law.co_c0 * std::pow(omega / law.omega0, -law.delta_n0 / law.beta_n0);
+  if (law.beta_n0 > 0.0) return n0_break(law) * std::pow(omega / law.omega0, -law.delta_n0 / law.beta_n0);
   return std::numeric_limits<double>::infinity();
 }
 
@@ -127,8 +129,9 @@ inline CohesionFactors cohesion(const CohesionLaw& law, double co, double omega)
   const double log_co = std::log(co / law.co_c0);
   const double log_omega = std::log(omega / law.omega0);
   const double rise = std::exp(law.beta_frc * log_co + law.delta_frc * log_omega);
-  const bool same_exponents = law.beta_n0 == law.beta_frc && law.delta_n0 == law.delta_frc;
-  const double fall = same_exponents ? 1.0 / rise : std::exp(-(law.beta_n0 * log_co + law.delta_n0 * log_omega));
+  const bool same_law = law.beta_n0 == law.beta_frc && law.delta_n0 == law.delta_frc && n0_break(law) == law.co_c0;
+  const double log_co_n0 = n0_break(law) == law.co_c0 ? log_co : std::log(co / n0_break(law));
+  const double fall = same_law ? 1.0 / rise : std::exp(-(law.beta_n0 * log_co_n0 + law.delta_n0 * log_omega));
   out.fr_c_factor = rise > 1.0 ? rise : 1.0;
   out.n0_factor = fall < 1.0 ? fall : 1.0;
   out.cohesive = rise > 1.0 || fall < 1.0;

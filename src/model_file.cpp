@@ -103,7 +103,8 @@ std::optional<CohesionLaw> read_cohesion(ModelReader& root) {
   law.beta_n0 = reader.number("beta_N0", non_negative, ">= 0");
   law.delta_frc = reader.number("delta_Frc", non_negative, ">= 0");
   law.delta_n0 = reader.number("delta_N0", non_negative, ">= 0");
-  reader.reject_unknown({"Co_c0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"});
+  if (reader.find("Co_c0_N0")) law.co_c0_n0 = reader.number("Co_c0_N0", positive, "> 0");
+  reader.reject_unknown({"Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"});
   return law;
 }
 
@@ -209,7 +210,7 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
   const Section sections[] = {
       {"rebound", {"A", "B", "A_z", "B_z"}},
       {"ejecta", {"Fr_c0", "alpha"}},
-      {"cohesion", {"Co_c0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"}},
+      {"cohesion", {"Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"}},
   };
   for (const Section& section : sections) {
     const toml::table* sub = reader.subtable(section.name, false);

@@ -127,7 +127,7 @@ void write_dry_json(const std::string& path, const std::string& name, const std:
 std::string json_cohesive_laws(const fit::CohesiveFit& f) {
   std::string j = "\"A\": " + json_estimate(f.A) + ", \"B\": " + json_estimate(f.B) + ", \"A_z\": " + json_estimate(f.A_z) +
                   ", \"B_z\": " + json_estimate(f.B_z) + ",\n \"Fr_c0\": " + json_estimate(f.fr_c0) +
-                  ", \"alpha\": " + json_estimate(f.alpha) + ",\n \"Co_c0\": " + json_estimate(f.co_c0) +
+                  ", \"alpha\": " + json_estimate(f.alpha) + ",\n \"Co_c0\": " + json_estimate(f.co_c0) + ", \"Co_c0_N0\": " + json_estimate(f.co_c0_n0) +
                   ", \"beta_Frc\": " + json_estimate(f.beta_frc) + ", \"beta_N0\": " + json_estimate(f.beta_n0) +
                   ",\n \"delta_Frc\": " + json_estimate(f.delta_frc) + ", \"delta_N0\": " + json_estimate(f.delta_n0) +
                   ",\n \"series\": [";
@@ -136,6 +136,23 @@ std::string json_cohesive_laws(const fit::CohesiveFit& f) {
     j += std::string(i ? ",\n  " : "\n  ") + "{\"variable\": \"" + s.variable + "\", \"fixed\": " + json_number(s.fixed) +
          ", \"Fr_c\": " + json_power_law(s.fr_c) + ", \"N0\": " + json_power_law(s.n0) + ", \"problem\": \"" + s.problem +
          "\"}";
+  }
+  return j + "]";
+}
+
+/// The per-bed lines (Eq. 10 at the reference angle) of a wet fit as a JSON member, each beside Eqs.
+/// 31-32's energetic estimate of its threshold from the fit's dry one.
+std::string json_lines(const fit::CohesiveFit& f) {
+  splash::EnergeticEstimate energetic;
+  energetic.fr_c0 = f.fr_c0.value;
+  std::string j = "\"lines\": [";
+  for (std::size_t i = 0; i < f.lines.size(); ++i) {
+    const auto& l = f.lines[i];
+    j += std::string(i ? ",\n  " : "\n  ") + "{\"Co\": " + json_number(l.co) + ", \"Omega\": " + json_number(l.omega) +
+         ", \"impacts\": " + std::to_string(l.impacts) +
+         ", \"Fr_c_energetic\": " + json_number(splash::energetic_critical_froude(energetic, l.co, l.omega)) +
+         ", \"resolved\": " + (l.resolved ? "true" : "false") + ", \"Fr_c\": " + json_estimate(l.fr_c) +
+         ", \"N0\": " + json_estimate(l.n0) + "}";
   }
   return j + "]";
 }
@@ -150,21 +167,14 @@ void write_cohesive_json(const std::string& path, const std::string& model, cons
   for (std::size_t i = 0; i < f.at_bound.size(); ++i) {
     j << (i ? ", " : "") << "\"" << f.at_bound[i].first << "\": " << f.at_bound[i].second;
   }
-  j << "},\n \"lines\": [";
-  // Eqs. 31-32, the energetic estimate of the threshold from the fitted dry one, beside each bed's fit.
-  splash::EnergeticEstimate energetic;
-  energetic.fr_c0 = f.fr_c0.value;
-  for (std::size_t i = 0; i < f.lines.size(); ++i) {
-    const auto& l = f.lines[i];
-    j << (i ? ",\n  " : "\n  ") << "{\"Co\": " << l.co << ", \"Omega\": " << l.omega << ", \"impacts\": " << l.impacts
-      << ", \"Fr_c_energetic\": " << splash::energetic_critical_froude(energetic, l.co, l.omega)
-      << ", \"resolved\": " << (l.resolved ? "true" : "false") << ", \"Fr_c\": " << json_estimate(l.fr_c)
-      << ", \"N0\": " << json_estimate(l.n0) << "}";
+  j << "},\n \"breaks_held\": {";
+  for (std::size_t i = 0; i < f.breaks_held.size(); ++i) {
+    j << (i ? ", " : "") << "\"" << f.breaks_held[i].first << "\": " << json_number(f.breaks_held[i].second);
   }
-  j << "],\n \"packings\": [";
+  j << "}, \"co_floor\": " << json_number(f.co_floor) << ",\n " << json_lines(f) << ",\n \"packings\": [";
   for (std::size_t i = 0; i < packings.fits.size(); ++i) {
     j << (i ? ",\n " : "\n ") << "{\"seed\": " << packings.seeds[i] << ", \"impacts\": " << packings.fits[i].impacts
-      << ",\n " << json_cohesive_laws(packings.fits[i]) << "}";
+      << ",\n " << json_cohesive_laws(packings.fits[i]) << ",\n " << json_lines(packings.fits[i]) << "}";
   }
   j << "]}\n";
 }
@@ -317,14 +327,14 @@ void add_series_spread(fit::CohesiveFit& f, const PackingFits<fit::CohesiveFit>&
 /// Each packing's combined law and series exponents, one row a packing.
 void print_packing_laws(const PackingFits<fit::CohesiveFit>& packings) {
   if (packings.fits.empty()) return;
-  std::printf("each packing alone:\n%6s %7s %7s %7s %7s %7s %7s %7s %8s %8s %8s %8s | series: %s\n", "seed", "A", "B",
-              "A_z", "B_z", "Fr_c0", "alpha", "Co_c0", "beta_Frc", "beta_N0", "dlt_Frc", "dlt_N0",
+  std::printf("each packing alone:\n%6s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %8s %8s | series: %s\n", "seed", "A",
+              "B", "A_z", "B_z", "Fr_c0", "alpha", "Co_c0", "Co_c0N0", "beta_Frc", "beta_N0", "dlt_Frc", "dlt_N0",
               "variable, Fr_c exponent, N0 break and exponent");
   for (std::size_t i = 0; i < packings.fits.size(); ++i) {
     const fit::CohesiveFit& p = packings.fits[i];
-    std::printf("%6llu %7.4f %7.4f %7.4f %7.4f %7.2f %7.4f %7.3f %8.4f %8.4f %8.4f %8.4f |",
+    std::printf("%6llu %7.4f %7.4f %7.4f %7.4f %7.2f %7.4f %7.3f %7.3f %8.4f %8.4f %8.4f %8.4f |",
                 static_cast<unsigned long long>(packings.seeds[i]), p.A.value, p.B.value, p.A_z.value, p.B_z.value,
-                p.fr_c0.value, p.alpha.value, p.co_c0.value, p.beta_frc.value, p.beta_n0.value, p.delta_frc.value,
+                p.fr_c0.value, p.alpha.value, p.co_c0.value, p.co_c0_n0.value, p.beta_frc.value, p.beta_n0.value, p.delta_frc.value,
                 p.delta_n0.value);
     for (const auto& s : p.series) {
       if (s.fr_c && s.n0) {
@@ -346,6 +356,11 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
                            &fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::co_c0,
                            &fit::CohesiveFit::beta_frc, &fit::CohesiveFit::beta_n0, &fit::CohesiveFit::delta_frc,
                            &fit::CohesiveFit::delta_n0});
+  // N0's own break has a spread only where every fit has one (0 means the law's single break).
+  if (f.co_c0_n0.value > 0.0 && std::all_of(packings.fits.begin(), packings.fits.end(),
+                                            [](const auto& p) { return p.co_c0_n0.value > 0.0; })) {
+    fit::add_packing_spread(f, packings.fits, {&fit::CohesiveFit::co_c0_n0});
+  }
   add_series_spread(f, packings);
   std::printf("%zu impacts on %zu beds, %zu rebounds, %d bootstrap refits\n", f.impacts, f.lines.size(), f.rebounds,
               f.bootstrap_samples);
@@ -371,12 +386,17 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
   std::printf("combined law (Eqs. 22-24):\n");
   print_common_rows(f.A, f.B, f.A_z, f.B_z, "Fr_c0", f.fr_c0, f.alpha);
   print_row("Co_c0", f.co_c0, 5.0);
+  if (f.co_c0_n0.value > 0.0) print_row("Co_c0_N0", f.co_c0_n0, 5.0);
   print_row("beta_Frc", f.beta_frc, 0.4);
   print_row("beta_N0", f.beta_n0, 0.45);
   print_row("delta_Frc", f.delta_frc, 0.125);
   print_row("delta_N0", f.delta_n0, 0.11);
   for (const auto& [held, preferred] : f.at_bound) {
     std::printf("%s held at its bound 0 (the free fit preferred %.4g)\n", held.c_str(), preferred);
+  }
+  for (const auto& [held, preferred] : f.breaks_held) {
+    std::printf("%s held at the smallest Co of the wet beds, %g (the free fit put it at %.4g)\n", held.c_str(), f.co_floor,
+                preferred);
   }
   print_packing_laws(packings);
   const std::string name = std::filesystem::path(output).stem().string();

@@ -81,11 +81,15 @@ std::vector<SeriesFit> find_series(const std::vector<BedLine>& lines) {
   return out;
 }
 
-/// The combined law's free parameters by name (Fr_c0, alpha and Co_c0 as logarithms: they are > 0),
-/// and the law the others take their values from (the paper's, or an exponent held at its bound 0).
+/// The combined law's free parameters by name (Fr_c0, alpha and the breaks as logarithms: they are
+/// > 0), and the law the others take their values from (the paper's, or an exponent held at its bound
+/// 0). The threshold's and the slope's breaks are fitted apart (Co_c0, Co_c0_N0): on this project's
+/// beds they differ (docs/reproduction/sec4.md). Once the threshold's Co exponent is held at 0 its break
+/// means nothing, and N0's is the law's one break.
 struct CombinedLayout {
   std::vector<Parameter> parameters;
   splash::CohesionLaw fixed = paper_cohesion;
+  bool single_break_is_n0s = false;
 };
 
 struct CombinedLaw {
@@ -101,6 +105,7 @@ CombinedLaw law_of(const CombinedLayout& layout, const Eigen::VectorXd& p) {
     if (name == "log_Fr_c0") law.ejecta.fr_c0 = std::exp(v);
     if (name == "log_alpha") law.ejecta.alpha = std::exp(v);
     if (name == "log_Co_c0") law.cohesion.co_c0 = std::exp(v);
+    if (name == "log_Co_c0_N0") (layout.single_break_is_n0s ? law.cohesion.co_c0 : law.cohesion.co_c0_n0) = std::exp(v);
     if (name == "beta_Frc") law.cohesion.beta_frc = v;
     if (name == "beta_N0") law.cohesion.beta_n0 = v;
     if (name == "delta_Frc") law.cohesion.delta_frc = v;
@@ -150,7 +155,8 @@ Result fit_combined_best(const CombinedLayout& layout, const Impacts& impacts, c
   for (const auto& p : layout.parameters) {
     from_series.push_back(p.initial);
     from_paper.push_back(p.name == "log_Fr_c0" ? std::log(12.0) : p.name == "log_alpha" ? std::log(0.6)
-                         : p.name == "log_Co_c0" ? std::log(c.co_c0) : p.name == "beta_Frc" ? c.beta_frc
+                         : p.name == "log_Co_c0" || p.name == "log_Co_c0_N0" ? std::log(c.co_c0)
+                         : p.name == "beta_Frc" ? c.beta_frc
                          : p.name == "beta_N0" ? c.beta_n0 : p.name == "delta_Frc" ? c.delta_frc : c.delta_n0);
   }
   std::vector<std::vector<double>> starts;
@@ -161,7 +167,9 @@ Result fit_combined_best(const CombinedLayout& layout, const Impacts& impacts, c
         std::vector<double> start = base;
         for (std::size_t i = 0; i < start.size(); ++i) {
           if (layout.parameters[i].name == "log_Fr_c0") start[i] = std::log(fr_c0);
-          if (layout.parameters[i].name == "log_Co_c0") start[i] = std::log(co_c0);
+          if (layout.parameters[i].name == "log_Co_c0" || layout.parameters[i].name == "log_Co_c0_N0") {
+            start[i] = std::log(co_c0);
+          }
         }
         starts.push_back(start);
       }
@@ -227,6 +235,7 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
   layout.parameters = {{"log_Fr_c0", std::log(co_series ? co_series->fr_c->plateau.value : 12.0)}, {"log_alpha", std::log(0.6)}};
   if (co_series) {
     layout.parameters.push_back({"log_Co_c0", std::log(co_series->fr_c->x_c.value)});
+    layout.parameters.push_back({"log_Co_c0_N0", std::log(co_series->n0->x_c.value)});
     layout.parameters.push_back({"beta_Frc", co_series->fr_c->exponent.value});
     layout.parameters.push_back({"beta_N0", -co_series->n0->exponent.value});
   }
@@ -255,6 +264,39 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
                            : held.cohesion.delta_n0) = 0.0;
     layout.fixed = held.cohesion;
     layout.parameters.erase(layout.parameters.begin() + static_cast<std::ptrdiff_t>(violating));
+    // A Co exponent at 0 leaves its break without meaning: the other law's break is the law's one.
+    const auto drop = [&](const char* parameter) {
+      const auto it = std::find_if(layout.parameters.begin(), layout.parameters.end(),
+                                   [&](const Parameter& q) { return q.name == parameter; });
+      if (it != layout.parameters.end()) layout.parameters.erase(it);
+    };
+    if (name == "beta_Frc") {
+      drop("log_Co_c0");
+      layout.single_break_is_n0s = true;
+      layout.fixed.co_c0_n0 = 0.0;
+    }
+    if (name == "beta_N0") {
+      drop("log_Co_c0_N0");
+      layout.fixed.co_c0_n0 = 0.0;
+    }
+    combined = fit_combined_best(layout, all, rebound);
+  }
+  out.co_floor = HUGE_VAL;
+  for (const auto* r : all) {
+    if (r->co > 0.0 && r->omega > 0.0) out.co_floor = std::min(out.co_floor, r->co);
+  }
+  for (const char* name : {"log_Co_c0", "log_Co_c0_N0"}) {
+    const auto it = std::find_if(layout.parameters.begin(), layout.parameters.end(),
+                                 [&](const Parameter& q) { return q.name == name; });
+    if (it == layout.parameters.end()) continue;
+    const auto i = static_cast<Eigen::Index>(it - layout.parameters.begin());
+    if (!(combined.value[i] < std::log(out.co_floor))) continue;
+    out.breaks_held.push_back({name + 4, std::exp(combined.value[i])});  // without "log_"
+    CombinedLaw held = law_of(layout, combined.value);
+    const bool threshold_break = std::string(name) == "log_Co_c0" || layout.single_break_is_n0s;
+    (threshold_break ? held.cohesion.co_c0 : held.cohesion.co_c0_n0) = out.co_floor;
+    layout.fixed = held.cohesion;
+    layout.parameters.erase(it);
     combined = fit_combined_best(layout, all, rebound);
   }
   // The bootstrap refits start from the minimum found: each resample's own nearby minimum.
@@ -273,6 +315,7 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
   out.fr_c0 = {law.ejecta.fr_c0, 0.0, 0.0};
   out.alpha = {law.ejecta.alpha, 0.0, 0.0};
   out.co_c0 = {law.cohesion.co_c0, 0.0, 0.0};
+  out.co_c0_n0 = {law.cohesion.co_c0_n0, 0.0, 0.0};
   out.beta_frc = {law.cohesion.beta_frc, 0.0, 0.0};
   out.beta_n0 = {law.cohesion.beta_n0, 0.0, 0.0};
   out.delta_frc = {law.cohesion.delta_frc, 0.0, 0.0};
@@ -282,6 +325,7 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
     const auto k = static_cast<Eigen::Index>(i);
     const double se = combined.standard_error[k], boot = i < combined_sd.size() ? combined_sd[i] : 0.0;
     Estimate* e = name == "log_Fr_c0" ? &out.fr_c0 : name == "log_alpha" ? &out.alpha : name == "log_Co_c0" ? &out.co_c0
+                : name == "log_Co_c0_N0" ? (layout.single_break_is_n0s ? &out.co_c0 : &out.co_c0_n0)
                 : name == "beta_Frc" ? &out.beta_frc : name == "beta_N0" ? &out.beta_n0
                 : name == "delta_Frc" ? &out.delta_frc : &out.delta_n0;
     const double scale = name.rfind("log_", 0) == 0 ? e->value : 1.0;

@@ -42,12 +42,18 @@ struct CohesiveFit {
   Estimate A, B, A_z, B_z;  ///< Eqs. 8-9 over every rebound
   /// Eqs. 22-24 (with N0^(0) = alpha (1 - e^2), Eq. 11) over every impact; Omega0 fixed.
   Estimate fr_c0, alpha, co_c0, beta_frc, beta_n0, delta_frc, delta_n0;
+  Estimate co_c0_n0;  ///< N0's own break (CohesionLaw::co_c0_n0); 0 where the law has one break
   double omega0 = 0.01;
   bool co_fitted = false;     ///< beds at several Co: beta and Co_c0 fitted (else kept at the paper's)
   bool omega_fitted = false;  ///< beds at several Omega > 0: the deltas fitted (else kept at the paper's)
   /// Exponents the fit drove below 0 (N0 rising with cohesion, Fr_c falling with it), held at 0 and the
   /// rest refitted: (name, the value the free fit preferred).
   std::vector<std::pair<std::string, double>> at_bound;
+  /// Breaks the fit drove below the smallest Co of the campaigns' wet beds, where no bed resolves them
+  /// (the law is then one power law over every bed, and only Fr_c0 Co_c0^-beta is fitted): held at that
+  /// Co (`co_floor`), so that Fr_c0 stays the threshold below the break; (name, what the free fit preferred).
+  std::vector<std::pair<std::string, double>> breaks_held;
+  double co_floor = 0.0;
   std::size_t impacts = 0, rebounds = 0;
   int bootstrap_samples = 0;
 };

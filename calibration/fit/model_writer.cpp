@@ -178,11 +178,17 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
     const char* co_note = c->co_fitted ? "" : "  # not constrained by these campaigns: the paper's";
     const char* om_note = c->omega_fitted ? "" : "  # not constrained by these campaigns: the paper's";
     o << "[cohesion] # Eqs. 22-24\n"
-      << "Co_c0 = " << num(c->co_c0.value) << co_note << "\nOmega0 = " << num(c->omega0) << "\nbeta_Frc = "
+      << "Co_c0 = " << num(c->co_c0.value) << co_note
+      << (c->co_c0_n0.value > 0.0 ? "\nCo_c0_N0 = " + num(c->co_c0_n0.value) + "  # N0's own break" : "")
+      << "\nOmega0 = " << num(c->omega0) << "\nbeta_Frc = "
       << num(c->beta_frc.value) << co_note << "\nbeta_N0 = " << num(c->beta_n0.value) << co_note << "\ndelta_Frc = "
       << num(c->delta_frc.value) << om_note << "\ndelta_N0 = " << num(c->delta_n0.value) << om_note << "\n";
     for (const auto& [held, preferred] : c->at_bound) {
       o << "# " << held << " is held at its bound 0: the free fit preferred " << num(preferred) << "\n";
+    }
+    for (const auto& [held, preferred] : c->breaks_held) {
+      o << "# " << held << " is held at the smallest Co of the wet beds, " << num(c->co_floor) << ": the free fit put it at "
+        << num(preferred) << ", below every bed, where none resolves it\n";
     }
     o << "\n";
   }
@@ -199,7 +205,9 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
   if (const CohesiveFit* c = f.cohesion) {
     o << "\n[uncertainty.cohesion]\n";
     if (c->co_fitted) {
-      o << "Co_c0 = " << num(c->co_c0.uncertainty()) << "\nbeta_Frc = " << num(c->beta_frc.uncertainty())
+      o << "Co_c0 = " << num(c->co_c0.uncertainty())
+        << (c->co_c0_n0.value > 0.0 ? "\nCo_c0_N0 = " + num(c->co_c0_n0.uncertainty()) : "")
+        << "\nbeta_Frc = " << num(c->beta_frc.uncertainty())
         << "\nbeta_N0 = " << num(c->beta_n0.uncertainty()) << "\n";
     }
     if (c->omega_fitted) {

@@ -15,6 +15,7 @@ import argparse
 import json
 import math
 import os
+import tomllib
 from collections import defaultdict
 
 import matplotlib
@@ -34,6 +35,8 @@ class Law:
     def __init__(self, fit):
         self.v = {k: (fit[k]["value"] if isinstance(fit[k], dict) else fit[k])
                   for k in ("A", "B", "Fr_c0", "alpha", "Co_c0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0", "Omega0")}
+        n0_break = fit.get("Co_c0_N0", {}).get("value", 0.0)  # N0's own break; 0: the law's one
+        self.v["Co_c0_N0"] = n0_break if n0_break > 0 else self.v["Co_c0"]
 
     def factors(self, co, omega):
         v = self.v
@@ -41,7 +44,7 @@ class Law:
             return 1.0, 1.0
         lc, lo = math.log(co / v["Co_c0"]), math.log(omega / v["Omega0"])
         rise = math.exp(v["beta_Frc"] * lc + v["delta_Frc"] * lo)
-        fall = math.exp(-(v["beta_N0"] * lc + v["delta_N0"] * lo))
+        fall = math.exp(-(v["beta_N0"] * math.log(co / v["Co_c0_N0"]) + v["delta_N0"] * lo))
         return max(1.0, rise), min(1.0, fall)
 
     def n0_dry(self, theta):
@@ -119,6 +122,9 @@ def ejecta_figure(impacts, fit, law, variable, fixed, theta, path, title):
     plt.close(fig)
 
 
+PACKING_MARKERS = ("s", "D", "v")
+
+
 def threshold_figure(fit, law, variable, fixed, theta, path):
     """Figs. 6 and 9: Fr_c and (inset) N0 against Co or Omega, with this fit's broken power laws, the
     combined law, the paper's law and (Fig. 6) the energetic estimate of Eq. 31."""
@@ -128,12 +134,18 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
         return
     key = "Co" if variable == "Co" else "Omega"
     x = np.array([l[key] for l in lines])
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    fig, ax = plt.subplots(figsize=(8, 4.5))
     inset = ax.inset_axes([0.12, 0.55, 0.35, 0.38])
     err = lambda l, k: se(l[k])  # noqa: E731
     ax.errorbar(x, [l["Fr_c"]["value"] for l in lines], yerr=[err(l, "Fr_c") for l in lines], fmt="o", color="C0",
-                capsize=2, label="this DEM, per bed")
+                capsize=2, label="this DEM, per bed" + (" (packings pooled)" if fit.get("packings") else ""))
     inset.errorbar(x, [l["N0"]["value"] for l in lines], yerr=[err(l, "N0") for l in lines], fmt="o", ms=3, color="C0")
+    for i, p in enumerate(fit.get("packings", [])):  # an ensemble: each packing fitted alone, beside the pool
+        own = [l for l in lines_of(p, variable, fixed) if l["resolved"]]
+        px = [l[key] * 1.06 ** (i + 1) for l in own]  # nudged sideways so that the error bars stay apart
+        ax.errorbar(px, [l["Fr_c"]["value"] for l in own], yerr=[err(l, "Fr_c") for l in own], fmt=PACKING_MARKERS[i % 3],
+                    mfc="none", ms=4, lw=0.6, color="0.45", capsize=1, label=f"packing {p['seed']} alone")
+        inset.plot(px, [l["N0"]["value"] for l in own], PACKING_MARKERS[i % 3], mfc="none", ms=2.5, color="0.45")
     xs = np.logspace(math.log10(x.min()) - 0.3, math.log10(x.max()) + 0.3, 200)
     if series and series["Fr_c"]:
         ax.plot(xs, broken(series["Fr_c"], xs), "C0--", lw=1, label="broken power law (this fit)")
@@ -159,7 +171,7 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
     inset.tick_params(labelsize=6)
     ax.set_xlabel(key if variable == "Co" else "Omega (mass fraction)")
     ax.set_ylabel("Fr_c")
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))  # outside: the data fill the axes
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
@@ -167,27 +179,35 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
 
 def rebound_figure(impacts, fit, fixed_omega, path):
     """Fig. 4: e and e_z at Fr = 60 against Co, one curve per angle; lines: Eqs. 8-9, this fit."""
-    by = defaultdict(list)
+    by = defaultdict(list)  # (packing, theta, Co): the rebounds; each packing its own curves
     for r in impacts:
         if r["rebound"] and r["fr"] == 60 and r["omega"] == fixed_omega and r["co"] > 0:
-            by[(r["theta"], r["co"])].append(r)
+            by[(r["packing"], r["theta"], r["co"])].append(r)
     if not by:
         return False
     fig, axes = plt.subplots(1, 2, figsize=(9, 4))
-    angles = sorted({t for t, _ in by})
+    packings = sorted({p for p, _, _ in by})
+    angles = sorted({t for _, t, _ in by})
     for i, theta in enumerate(angles):
-        pts = sorted(c for t, c in by if t == theta)
         for ax, key, law in ((axes[0], "e", fit["A"]["value"] - fit["B"]["value"] * math.sin(math.radians(theta))),
                              (axes[1], "e_z", fit["A_z"]["value"] / math.sin(math.radians(theta)) - fit["B_z"]["value"])):
-            m, se = zip(*(mean_se([r[key] for r in by[(theta, c)]]) for c in pts))
-            ax.errorbar(pts, m, yerr=se, fmt="o-", ms=4, capsize=2, color=f"C{i}", label=f"{theta:g} deg")
+            for k, packing in enumerate(packings):
+                pts = sorted(c for p, t, c in by if t == theta and p == packing)
+                m, err = zip(*(mean_se([r[key] for r in by[(packing, theta, c)]]) for c in pts))
+                first = k == 0
+                ax.errorbar(pts, m, yerr=err, fmt="o-" if first else PACKING_MARKERS[k % 3] + ":", ms=4 if first else 3,
+                            mfc=None if first else "none", lw=1.2 if first else 0.7, capsize=2, color=f"C{i}",
+                            label=f"{theta:g} deg" + (f", packing {packing}" if len(packings) > 1 else "")
+                            if first or i == 0 else None)
             ax.axhline(law, color=f"C{i}", ls="--", lw=0.8)
     for ax, name in zip(axes, ("e", "e_z")):
         ax.set_xscale("log")
         ax.set_xlabel("Co")
         ax.set_ylabel(f"mean {name}")
     axes[0].legend(fontsize=7)
-    fig.suptitle(f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound)", fontsize=9)
+    fig.suptitle(f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound; "
+                 "open markers: other packings)" if len(packings) > 1 else
+                 f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
@@ -255,11 +275,18 @@ def check_figure(checks, law, theta, path):
     return rows
 
 
+def packing_seed(folder):
+    """The packing seed of a results folder's campaign (its [packing] seed; the first of a list)."""
+    with open(os.path.join(folder, "campaign.toml"), "rb") as f:
+        seed = tomllib.load(f).get("packing", {}).get("seed", 1)
+    return seed[0] if isinstance(seed, list) else seed
+
+
 def packing_rows(fit):
     """Each packing's own fit (no bootstrap): the combined law and the series' exponents."""
     if not fit.get("packings"):
         return []
-    keys = ["A", "B", "Fr_c0", "alpha", "Co_c0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"]
+    keys = ["A", "B", "Fr_c0", "alpha", "Co_c0", "Co_c0_N0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"]
     md = ["", "## Each packing alone", "",
           "| seed | impacts | " + " | ".join(keys) + " | beta1 | Co_c (N0) | beta2 | delta2 |",
           "|" + "---|" * (len(keys) + 6)]
@@ -283,7 +310,10 @@ def main():
     args = ap.parse_args()
     with open(args.fit) as f:
         fit = json.load(f)
-    impacts = [r for folder in args.results for r in load_impacts(folder)]
+    impacts = []
+    for folder in args.results:
+        packing = packing_seed(folder)
+        impacts += [dict(r, packing=packing) for r in load_impacts(folder)]
     checks = [r for folder in args.check for r in load_impacts(folder)]
     law = Law(fit)
     theta = fit["theta_ref"]
@@ -340,13 +370,20 @@ def main():
                    f"| {name} | delta2 | {-s['N0']['exponent']['value']:.3g} +- {se(s['N0']['exponent']):.2g} | 0.11 |"]
     md += ["", "## The combined law (Eqs. 22-24), fitted to every impact", "", "| parameter | this DEM | paper |", "|---|---|---|"]
     rows = [("A", "0.87"), ("B", "0.72"), ("A_z", "0.30"), ("B_z", "0.15"), ("Fr_c0", "12"), ("alpha", "0.61"),
-            ("Co_c0", "5"), ("beta_Frc", "0.4 (beta)"), ("beta_N0", "0.4 (beta)"), ("delta_Frc", "0.125 (delta)"),
+            ("Co_c0", "5"), ("Co_c0_N0", "5 (one break)"), ("beta_Frc", "0.4 (beta)"), ("beta_N0", "0.4 (beta)"), ("delta_Frc", "0.125 (delta)"),
             ("delta_N0", "0.125 (delta)")]
     for key, paper in rows:
         kept = (key in ("Co_c0", "beta_Frc", "beta_N0") and not fit["co_fitted"]) or \
                (key in ("delta_Frc", "delta_N0") and not fit["omega_fitted"])
         if key in fit.get("at_bound", {}):
             md.append(f"| {key} | 0 (held at its bound; the free fit preferred {fit['at_bound'][key]:.3g}) | {paper} |")
+            continue
+        if key in fit.get("breaks_held", {}):
+            md.append(f"| {key} | {fit['co_floor']:g} (held at the smallest Co of the wet beds; the free fit put it at "
+                      f"{fit['breaks_held'][key]:.3g}, below every bed) | {paper} |")
+            continue
+        if key == "Co_c0_N0" and fit.get(key, {}).get("value", 0.0) <= 0.0:
+            md.append(f"| {key} | (the law's one break, Co_c0) | {paper} |")
             continue
         md.append(f"| {key} | {'(not constrained: the paper' + chr(39) + 's)' if kept else fmt(fit[key])} | {paper} |")
     md += packing_rows(fit)

@@ -32,17 +32,22 @@ struct EjectaLaw {
 
 /// Cohesion scalings, Eqs. 22-24 (combined form; Eqs. 13-14 and 20-21 are its one-variable cuts):
 ///   Fr_c = Fr_c0 (Co/Co_c0)^beta_frc (Omega/Omega0)^delta_frc
-///   N0   = N0^(0) (Co/Co_c0)^-beta_n0 (Omega/Omega0)^-delta_n0
+///   N0   = N0^(0) (Co/Co_c0_n0)^-beta_n0 (Omega/Omega0)^-delta_n0
 /// each applied only where it exceeds (Fr_c) or falls below (N0) the cohesionless value, so each law is
-/// continuous. With equal exponents both switch at Co_c(Omega) = Co_c0 (Omega/Omega0)^(-delta/beta)
-/// (Eq. 24/30). Omega = 0 means no liquid bridges: the cohesionless laws hold at any Co.
+/// continuous. With equal exponents and one break (the paper's form, co_c0_n0 = 0) both switch at
+/// Co_c(Omega) = Co_c0 (Omega/Omega0)^(-delta/beta) (Eq. 24/30). Omega = 0 means no liquid bridges:
+/// the cohesionless laws hold at any Co.
 struct CohesionLaw {
-  double co_c0 = 5.0;        ///< critical cohesion number at Omega0
+  double co_c0 = 5.0;        ///< critical cohesion number at Omega0 (of both laws unless co_c0_n0 > 0)
   double omega0 = 0.01;      ///< reference liquid content (a fraction)
   double beta_frc = 0.4;     ///< Co exponent of Fr_c (beta1 of Eq. 13), >= 0
   double beta_n0 = 0.4;      ///< Co exponent of N0 (beta2 of Eq. 14)
   double delta_frc = 0.125;  ///< Omega exponent of Fr_c (delta1 of Eq. 20)
   double delta_n0 = 0.125;   ///< Omega exponent of N0 (delta2 of Eq. 21)
+  /// N0's own critical cohesion number at Omega0, for beds whose slope and threshold break apart (this
+  /// project's DEM: docs/reproduction/sec4.md); 0, the default, means co_c0, the paper's single break.
+  /// (Last, so that initialisers in the order above keep their meaning.)
+  double co_c0_n0 = 0.0;
 };
 
 /// Inputs of the energetic threshold estimate, Eqs. 31-32 (bridge volume from Eq. 7).

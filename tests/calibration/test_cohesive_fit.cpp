@@ -72,12 +72,25 @@ TEST(CohesiveFit, RecoversTheCombinedLawOfEqs22To24) {
   EXPECT_EQ(f.lines.size(), 14u);
   const std::pair<const fit::Estimate*, double> checks[] = {
       {&f.fr_c0, 12.0}, {&f.alpha, 0.61}, {&f.co_c0, 5.0}, {&f.beta_frc, 0.40}, {&f.beta_n0, 0.45},
-      {&f.delta_frc, 0.125}, {&f.delta_n0, 0.11}, {&f.A, 0.87}, {&f.B, 0.72}};
+      {&f.delta_frc, 0.125}, {&f.delta_n0, 0.11}, {&f.A, 0.87}, {&f.B, 0.72}, {&f.co_c0_n0, 5.0}};
   for (const auto& [est, truth] : checks) {
     EXPECT_GT(est->se_fit, 0.0);
     EXPECT_GT(est->se_bootstrap, 0.0);
     EXPECT_LT(z_of(*est, truth), 3.0) << est->value << " +- " << est->uncertainty() << " against " << truth;
   }
+}
+
+TEST(CohesiveFit, RecoversSeparateBreaksOfThresholdAndSlope) {
+  // The threshold breaking at Co_c0 = 2 and the slope at Co_c0_N0 = 20 (CohesionLaw::co_c0_n0): both
+  // breaks recovered within three of their errors, and the model's law gives them apart.
+  Truth t;
+  t.cohesion.co_c0 = 2.0;
+  t.cohesion.co_c0_n0 = 20.0;
+  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 21), 40);
+  EXPECT_LT(z_of(f.co_c0, 2.0), 3.0) << f.co_c0.value << " +- " << f.co_c0.uncertainty();
+  EXPECT_LT(z_of(f.co_c0_n0, 20.0), 3.0) << f.co_c0_n0.value << " +- " << f.co_c0_n0.uncertainty();
+  EXPECT_LT(z_of(f.beta_n0, 0.45), 3.0) << f.beta_n0.value;
+  EXPECT_LT(z_of(f.beta_frc, 0.40), 3.0) << f.beta_frc.value;
 }
 
 TEST(CohesiveFit, SeriesFollowEqs13To14And20To21) {

@@ -123,6 +123,26 @@ TEST(CohesionLaw, SeparateExponentsEachContinuousAtTheirOwnBreak) {
   EXPECT_NEAR(at_break.n0_factor, 1.0, 1e-12);
 }
 
+TEST(CohesionLaw, SlopeWithItsOwnBreak) {
+  // co_c0_n0 > 0: N0 breaks at its own critical cohesion number (Eq. 14 with Co_c = 20), Fr_c at
+  // co_c0 (Eq. 13 with Co_c = 5); 0 (the default) is the paper's single break.
+  splash::CohesionLaw law;
+  law.beta_n0 = 0.45;
+  law.co_c0_n0 = 20.0;
+  const auto f = splash::cohesion_factors(law, 50.0, 0.01);
+  EXPECT_NEAR(f.fr_c_factor, std::pow(10.0, 0.40), 1e-12);
+  EXPECT_NEAR(f.n0_factor, std::pow(2.5, -0.45), 1e-12);
+  const auto between = splash::cohesion_factors(law, 10.0, 0.01);  // above Fr_c's break, below N0's
+  EXPECT_GT(between.fr_c_factor, 1.0);
+  EXPECT_EQ(between.n0_factor, 1.0);
+  law.co_c0_n0 = 0.0;
+  EXPECT_NEAR(splash::cohesion_factors(law, 50.0, 0.01).n0_factor, std::pow(10.0, -0.45), 1e-12);
+  // A threshold that does not rise with Co: the break of Eq. 24 is N0's own.
+  law.beta_frc = 0.0;
+  law.co_c0_n0 = 20.0;
+  EXPECT_NEAR(splash::critical_cohesion_number(law, 0.01), 20.0, 1e-12);
+}
+
 TEST(CohesionLaw, NoLiquidMeansCohesionless) {
   // Omega = 0: Co_c = infinity, so even Co = 1000 leaves the dry law.
   const auto f = splash::cohesion_factors(paper_cohesion, 1000.0, 0.0);

@@ -79,6 +79,7 @@ TEST(ModelFile, ValidFileRoundTrips) {
   EXPECT_EQ(m.rebound_law().B_z, 0.11);
   EXPECT_EQ(m.ejecta_law().fr_c0, 10.0);  // an integer is accepted for a number
   EXPECT_EQ(m.cohesion_law()->beta_n0, 0.45);
+  EXPECT_EQ(m.cohesion_law()->co_c0_n0, 0.0);  // absent: the law's one break
   EXPECT_EQ(m.range().fr.lo, 5.0);
   EXPECT_DOUBLE_EQ(m.range().theta.lo, splash::radians(10.0));
   EXPECT_EQ(m.uncertainty("ejecta.alpha"), 0.02);
@@ -87,6 +88,15 @@ TEST(ModelFile, ValidFileRoundTrips) {
   bool has_dem = false;
   for (const auto& [k, v] : m.source().details) has_dem = has_dem || (k == "dem.k_n" && v == "200000.0");
   EXPECT_TRUE(has_dem) << "provenance entries are kept";
+}
+
+TEST(ModelFile, SlopeBreakOfItsOwnIsRead) {
+  std::string text = edited("Co_c0 = 4.0", "Co_c0 = 4.0\nCo_c0_N0 = 7.5");
+  text.replace(text.find("[uncertainty.cohesion]"), 22, "[uncertainty.cohesion]\nCo_c0_N0 = 0.5");
+  const splash::Model m = splash::Model::from_toml(text, "models/test.toml");
+  EXPECT_EQ(m.cohesion_law()->co_c0_n0, 7.5);
+  EXPECT_EQ(m.cohesion_law()->co_c0, 4.0);
+  EXPECT_EQ(m.uncertainty("cohesion.Co_c0_N0"), 0.5);
 }
 
 TEST(ModelFile, BadTomlNamesFileAndLine) {
@@ -108,6 +118,8 @@ TEST(ModelFile, ValueOutOfRangeNamesLineKeyAndRule) {
   const std::string err = load_error(edited("alpha = 0.5", "alpha = -0.5"));
   EXPECT_EQ(err, "models/test.toml:22: ejecta.alpha: value -0.5 is out of range: must be > 0");
   EXPECT_NE(load_error(edited("Omega0 = 0.01", "Omega0 = 1.5")).find("cohesion.Omega0"), std::string::npos);
+  EXPECT_NE(load_error(edited("Co_c0 = 4.0", "Co_c0 = 4.0\nCo_c0_N0 = 0")).find("cohesion.Co_c0_N0: value 0 is out of range: must be > 0"),
+            std::string::npos);
   EXPECT_NE(load_error(edited("theta_deg = [10, 90]", "theta_deg = [10, 100]")).find("range.theta_deg"),
             std::string::npos);
   EXPECT_NE(load_error(edited("Fr = [5.0, 100.0]", "Fr = [50.0, 10.0]")).find("exceeds high end"), std::string::npos);
