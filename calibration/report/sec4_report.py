@@ -27,6 +27,9 @@ from results_io import load_impacts, mean_se  # noqa: E402  (beside this script)
 
 # The paper's one-variable laws: Eqs. 13-14 (Co at Omega = 1 %) and 20-21 (Omega at Co = 100).
 PAPER = {"Fr_c0": 12.0, "Co_c": 5.0, "beta1": 0.40, "beta2": 0.45, "Omega_c": 1e-4, "delta1": 0.125, "delta2": 0.11}
+# The paper's combined law, Eqs. 22-25 with one beta and one delta (models/ralaiarisoa2022.toml).
+PAPER_COMBINED = {"A": 0.87, "B": 0.72, "Fr_c0": 12.0, "alpha": 0.61, "Co_c0": 5.0, "beta_Frc": 0.4, "beta_N0": 0.4,
+                  "delta_Frc": 0.125, "delta_N0": 0.125, "Omega0": 0.01}
 
 
 class Law:
@@ -264,6 +267,8 @@ def check_figure(checks, law, theta, path):
         ax.errorbar(fr, m, yerr=se, fmt="o", color=f"C{i}", capsize=2, label=f"DEM, Co = {co:g}, Omega = {100 * omega:g} %")
         xs = np.linspace(0, fr.max(), 200)
         ax.plot(xs, [law.n_ej(x, theta, co, omega) for x in xs], f"C{i}-", lw=1, label="prediction (this fit, Eqs. 22-25)")
+        paper = Law(PAPER_COMBINED)
+        ax.plot(xs, [paper.n_ej(x, theta, co, omega) for x in xs], "k:", lw=1, label="the paper's law (Eqs. 22-25)")
         for f_, m_, se_ in zip(fr, m, se):
             rows.append((co, omega, f_, m_, se_, law.n_ej(f_, theta, co, omega)))
     ax.set_xlabel("Fr")
