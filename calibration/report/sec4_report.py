@@ -28,7 +28,7 @@ from results_io import load_impacts, mean_se  # noqa: E402  (beside this script)
 # The paper's one-variable laws: Eqs. 13-14 (Co at Omega = 1 %) and 20-21 (Omega at Co = 100).
 PAPER = {"Fr_c0": 12.0, "Co_c": 5.0, "beta1": 0.40, "beta2": 0.45, "Omega_c": 1e-4, "delta1": 0.125, "delta2": 0.11}
 # The paper's combined law, Eqs. 22-25 with one beta and one delta (models/ralaiarisoa2022.toml).
-PAPER_COMBINED = {"A": 0.87, "B": 0.72, "Fr_c0": 12.0, "alpha": 0.61, "Co_c0": 5.0, "beta_Frc": 0.4, "beta_N0": 0.4,
+PAPER_COMBINED = {"A": 0.87, "B": 0.72, "A_z": 0.30, "B_z": 0.15, "Fr_c0": 12.0, "alpha": 0.61, "Co_c0": 5.0, "beta_Frc": 0.4, "beta_N0": 0.4,
                   "delta_Frc": 0.125, "delta_N0": 0.125, "Omega0": 0.01}
 
 
@@ -62,6 +62,9 @@ class Law:
 
     def n_ej(self, fr, theta, co, omega):
         return self.n0(co, omega, theta) * max(0.0, fr - self.fr_c(co, omega))
+
+
+PAPER_LAW = Law(PAPER_COMBINED)
 
 
 def broken(law, x):
@@ -109,10 +112,13 @@ def ejecta_figure(impacts, fit, law, variable, fixed, theta, path, title):
             xs = np.linspace(0, fr.max(), 200)
             ax.plot(xs, line["N0"]["value"] * np.maximum(0, xs - line["Fr_c"]["value"]), "--", color=colour, lw=1)
         co, omega = (val, fixed) if variable == "Co" else (fixed, val)
+        xs = np.linspace(0, fr.max(), 200)
+        ax.plot(xs, [PAPER_LAW.n_ej(x, theta, co, omega) for x in xs], ":", color=colour, lw=0.8)
         scale = law.factors(co, omega)[1]
         inset.errorbar(fr * scale, m, yerr=se, fmt="o", ms=2.5, color=colour)
     xs = np.linspace(0, ax.get_xlim()[1], 100)
     inset.plot(xs, law.n0_dry(theta) * np.maximum(0, xs - law.v["Fr_c0"]), "k-", lw=1)
+    inset.plot(xs, PAPER_LAW.n0_dry(theta) * np.maximum(0, xs - PAPER_LAW.v["Fr_c0"]), "k:", lw=1)
     inset.set_xlabel("Fr* = Fr N0 / N0^(0)", fontsize=7)
     inset.set_ylabel("N_ej", fontsize=7)
     inset.tick_params(labelsize=6)
@@ -203,14 +209,16 @@ def rebound_figure(impacts, fit, fixed_omega, path):
                             label=f"{theta:g} deg" + (f", packing {packing}" if len(packings) > 1 else "")
                             if first or i == 0 else None)
             ax.axhline(law, color=f"C{i}", ls="--", lw=0.8)
+        for ax, paper in ((axes[0], PAPER_COMBINED["A"] - PAPER_COMBINED["B"] * math.sin(math.radians(theta))),
+                          (axes[1], PAPER_COMBINED["A_z"] / math.sin(math.radians(theta)) - PAPER_COMBINED["B_z"])):
+            ax.axhline(paper, color=f"C{i}", ls="-.", lw=0.8)
     for ax, name in zip(axes, ("e", "e_z")):
         ax.set_xscale("log")
         ax.set_xlabel("Co")
         ax.set_ylabel(f"mean {name}")
     axes[0].legend(fontsize=7)
-    fig.suptitle(f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound; "
-                 "open markers: other packings)" if len(packings) > 1 else
-                 f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound)", fontsize=9)
+    fig.suptitle(f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound; dash-dot: "
+                 "the paper's" + ("; open markers: other packings)" if len(packings) > 1 else ")"), fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
@@ -242,9 +250,15 @@ def rescaled_figure(impacts, fixed_omega, path):
             k = 1.0 / max(1e-9, 1 - e * e)
             ax.errorbar(fr, np.array(m) * k, yerr=np.array(se) * k, fmt=markers[j % len(markers)], ms=4, capsize=2,
                         color=cmap(i / max(1, len(cos) - 1) * 0.9), label=f"Co = {co:g}" if j == 0 else None)
+        # The paper's law (Eqs. 11, 22-24): N_ej / (1 - e^2) the same at every angle.
+        xs = np.linspace(0, max(fr for (c, _, fr) in by if c == co), 100)
+        f_c, f_n = PAPER_LAW.factors(co, fixed_omega)
+        ax.plot(xs, PAPER_LAW.v["alpha"] * f_n * np.maximum(0, xs - PAPER_LAW.v["Fr_c0"] * f_c), ":",
+                color=cmap(i / max(1, len(cos) - 1) * 0.9), lw=0.8)
     ax.set_xlabel("Fr")
     ax.set_ylabel("N_ej / (1 - e^2)")
-    ax.set_title("markers: " + ", ".join(f"{markers[j]} {t:g} deg" for j, t in enumerate(angles)), fontsize=8)
+    ax.set_title("markers: " + ", ".join(f"{markers[j]} {t:g} deg" for j, t in enumerate(angles)) +
+                 "; dotted: the paper's Eqs. 11, 22-24", fontsize=8)
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
@@ -267,8 +281,7 @@ def check_figure(checks, law, theta, path):
         ax.errorbar(fr, m, yerr=se, fmt="o", color=f"C{i}", capsize=2, label=f"DEM, Co = {co:g}, Omega = {100 * omega:g} %")
         xs = np.linspace(0, fr.max(), 200)
         ax.plot(xs, [law.n_ej(x, theta, co, omega) for x in xs], f"C{i}-", lw=1, label="prediction (this fit, Eqs. 22-25)")
-        paper = Law(PAPER_COMBINED)
-        ax.plot(xs, [paper.n_ej(x, theta, co, omega) for x in xs], "k:", lw=1, label="the paper's law (Eqs. 22-25)")
+        ax.plot(xs, [PAPER_LAW.n_ej(x, theta, co, omega) for x in xs], "k:", lw=1, label="the paper's law (Eqs. 22-25)")
         for f_, m_, se_ in zip(fr, m, se):
             rows.append((co, omega, f_, m_, se_, law.n_ej(f_, theta, co, omega)))
     ax.set_xlabel("Fr")
@@ -330,7 +343,7 @@ def main():
         if rebound_figure(impacts, fit, s["fixed"], os.path.join(out, "fig4_rebound.png")):
             figures.append(("Fig. 4: rebound against Co", "fig4_rebound.png"))
         ejecta_figure(impacts, fit, law, "Co", s["fixed"], theta, os.path.join(out, "fig5_ejecta_co.png"),
-                      f"theta = {theta:g} deg, Omega = {100 * s['fixed']:g} % (dashed: each bed's Eq. 10)")
+                      f"theta = {theta:g} deg, Omega = {100 * s['fixed']:g} % (dashed: each bed's Eq. 10; dotted: the paper's law)")
         threshold_figure(fit, law, "Co", s["fixed"], theta, os.path.join(out, "fig6_threshold_co.png"))
         figures += [("Fig. 5: ejecta against Fr for each Co (inset: against Fr*)", "fig5_ejecta_co.png"),
                     ("Fig. 6: Fr_c and N0 (inset) against Co", "fig6_threshold_co.png")]
@@ -339,7 +352,7 @@ def main():
         break  # one Co series is what the paper has
     for s in omega_series:
         ejecta_figure(impacts, fit, law, "Omega", s["fixed"], theta, os.path.join(out, "fig8_ejecta_omega.png"),
-                      f"theta = {theta:g} deg, Co = {s['fixed']:g} (dashed: each bed's Eq. 10)")
+                      f"theta = {theta:g} deg, Co = {s['fixed']:g} (dashed: each bed's Eq. 10; dotted: the paper's law)")
         threshold_figure(fit, law, "Omega", s["fixed"], theta, os.path.join(out, "fig9_threshold_omega.png"))
         figures += [("Fig. 8: ejecta against Fr for each Omega (inset: against Fr*)", "fig8_ejecta_omega.png"),
                     ("Fig. 9: Fr_c and N0 (inset) against Omega", "fig9_threshold_omega.png")]
