@@ -111,10 +111,11 @@ inline double linear_ejecta(double n0, double fr, double fr_c) {
   return n0 * (excess > 0.0 ? excess : 0.0);
 }
 
-/// Eq. 24. A threshold that does not rise with Co (beta_frc = 0) leaves the break to N0's exponents;
-/// with neither, Co changes nothing: no break.
+/// N0's critical cohesion number at Omega0: its own where the law gives one, else the law's one break.
 inline double n0_break(const CohesionLaw& law) { return law.co_c0_n0 > 0.0 ? law.co_c0_n0 : law.co_c0; }
 
+/// Eq. 24. A threshold that does not rise with Co (beta_frc = 0) leaves the break to N0's exponents
+/// (and N0's own break); with neither, Co changes nothing: no break.
 inline double critical_cohesion(const CohesionLaw& law, double omega) {
   if (omega <= 0.0) return std::numeric_limits<double>::infinity();
   if (law.beta_frc > 0.0) return law.co_c0 * std::pow(omega / law.omega0, -law.delta_frc / law.beta_frc);

@@ -97,6 +97,11 @@ struct CombinedLaw {
   splash::CohesionLaw cohesion;
 };
 
+/// A free parameter of the layout by name, or the end.
+std::vector<Parameter>::iterator find_parameter(CombinedLayout& layout, const std::string& name) {
+  return std::find_if(layout.parameters.begin(), layout.parameters.end(), [&](const Parameter& q) { return q.name == name; });
+}
+
 CombinedLaw law_of(const CombinedLayout& layout, const Eigen::VectorXd& p) {
   CombinedLaw law{{}, layout.fixed};
   for (std::size_t i = 0; i < layout.parameters.size(); ++i) {
@@ -266,9 +271,7 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
     layout.parameters.erase(layout.parameters.begin() + static_cast<std::ptrdiff_t>(violating));
     // A Co exponent at 0 leaves its break without meaning: the other law's break is the law's one.
     const auto drop = [&](const char* parameter) {
-      const auto it = std::find_if(layout.parameters.begin(), layout.parameters.end(),
-                                   [&](const Parameter& q) { return q.name == parameter; });
-      if (it != layout.parameters.end()) layout.parameters.erase(it);
+      if (const auto it = find_parameter(layout, parameter); it != layout.parameters.end()) layout.parameters.erase(it);
     };
     if (name == "beta_Frc") {
       drop("log_Co_c0");
@@ -286,9 +289,8 @@ CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int
     if (r->co > 0.0 && r->omega > 0.0) out.co_floor = std::min(out.co_floor, r->co);
   }
   for (const char* name : {"log_Co_c0", "log_Co_c0_N0"}) {
-    const auto it = std::find_if(layout.parameters.begin(), layout.parameters.end(),
-                                 [&](const Parameter& q) { return q.name == name; });
-    if (it == layout.parameters.end()) continue;
+    const auto it = find_parameter(layout, name);
+    if (it == layout.parameters.end() || !std::isfinite(out.co_floor)) continue;
     const auto i = static_cast<Eigen::Index>(it - layout.parameters.begin());
     if (!(combined.value[i] < std::log(out.co_floor))) continue;
     out.breaks_held.push_back({name + 4, std::exp(combined.value[i])});  // without "log_"
