@@ -17,7 +17,8 @@ target_compile_definitions(test_fit PRIVATE SPLASH_SOURCE_DIR="${PROJECT_SOURCE_
 gtest_discover_tests(test_fit DISCOVERY_TIMEOUT 30)
 
 add_test(NAME calibration.cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_cli.sh"
-                                      "$<TARGET_FILE:splash_calibrate>" "$<TARGET_FILE:splash_cli>")
+                                      "$<TARGET_FILE:splash_calibrate>" "$<TARGET_FILE:splash_cli>"
+                                      "${PROJECT_SOURCE_DIR}")
 set_tests_properties(calibration.cli PROPERTIES TIMEOUT 300)
 
 add_executable(test_impact test_impact.cpp)
