@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # splash-calibrate as a user runs it: a tiny campaign end to end (run, fit, the model loads in the
 # splash CLI), interrupted by Ctrl-C and by kill -9 then resumed to the same bytes as an uninterrupted
-# run, bad input refused with one line and exit 2, and the shipped dem2d-moist refitted from its
-# committed results to the same laws.
+# run, bad input refused with one line and exit 2, and the shipped dem2d-dry and dem2d-moist refitted
+# from their committed results to the same laws.
 #   test_calibrate_cli.sh SPLASH_CALIBRATE SPLASH SOURCE_DIR
 set -euo pipefail
 calibrate="$1"
@@ -103,6 +103,10 @@ laws() {  # the laws and distributions of a model file, without its provenance, 
 diff <(laws dem2d-moist.toml) <(laws "$source_dir/models/dem2d-moist.toml") > laws.diff ||
   fail "dem2d-moist refitted from its results differs from the shipped file: $(cat laws.diff)"
 echo "dem2d-moist refitted from its committed results: $(( $(date +%s) - start )) s"
+"$calibrate" fit "$source_dir/results/paper-sec3-beds" -o dem2d-dry.toml --bootstrap 0 > dry-ensemble.log ||
+  fail "dry ensemble fit: $(cat dry-ensemble.log)"
+diff <(laws dem2d-dry.toml) <(laws "$source_dir/models/dem2d-dry.toml") > dry-laws.diff ||
+  fail "dem2d-dry refitted from its results differs from the shipped file: $(cat dry-laws.diff)"
 
 # Ctrl-C (SIGINT) while it runs, then --resume.
 "$calibrate" run --threads 1 int.toml 2> int.log &
