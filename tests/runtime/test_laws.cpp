@@ -71,7 +71,8 @@ TEST(CohesionLaw, Eq24CriticalCohesionNumber) {
   // 5 (5 %/1 %)^(-5/16) = 3.0237221267665904
   EXPECT_NEAR(splash::critical_cohesion_number(paper_cohesion, 0.05), 3.0237221267665904, 1e-13);
   EXPECT_TRUE(std::isinf(splash::critical_cohesion_number(paper_cohesion, 0.0)));
-  // A threshold that does not rise with Co (dem2d-moist): the break is N0's, Co_c0 (Omega/Omega0)^(-dN/bN).
+  // A threshold that does not rise with Co (a fit that holds beta_Frc at 0): the break is N0's,
+  // Co_c0 (Omega/Omega0)^(-dN/bN).
   splash::CohesionLaw slope_only = paper_cohesion;
   slope_only.beta_frc = 0.0;
   slope_only.delta_frc = 0.0;
