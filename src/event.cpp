@@ -118,12 +118,21 @@ EventFamilies Bed::families(double fr, double theta) const {
 }
 
 SplashEvent Bed::sample(double fr, double theta, Generator& g) const {
+  SplashEvent event;
+  sample(fr, theta, g, event);
+  return event;
+}
+
+void Bed::sample(double fr, double theta, Generator& g, SplashEvent& event) const {
   detail::require_distributions(*model_);
   const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
-  SplashEvent event;
+  event.rebound = false;
+  event.e = 0.0;
+  event.rebound_velocity = {};
+  event.ejecta.clear();  // keeps its capacity
+  event.energy_limited = false;
   EventSink sink{event};
   draw_event(model_->data, chi_, fr, theta, n_mean, g, sink);
-  return event;
 }
 
 void Bed::sample(std::size_t n, const double* fr, const double* theta, Generator& g, EventBatch& out) const {

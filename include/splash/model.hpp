@@ -158,6 +158,9 @@ class SPLASH_API Bed {
   /// has no [distributions]. Reproducible: the same generator state gives the same event on every
   /// platform. Thread-safe with one generator per thread.
   SplashEvent sample(double fr, double theta, Generator& g) const;
+  /// The same event into `event`, whose previous contents are replaced: a caller drawing one impact at
+  /// a time keeps one SplashEvent and its ejecta's storage, instead of an allocation per event.
+  void sample(double fr, double theta, Generator& g, SplashEvent& event) const;
   /// n events into `out` (resized; its previous contents are dropped), drawn in order with `g`, so the
   /// same as n scalar calls. Every element is checked first; on a bad one this throws Error naming its
   /// index and draws nothing.

@@ -41,6 +41,20 @@ void BM_EventsOneByOne(benchmark::State& state) {
 }
 BENCHMARK(BM_EventsOneByOne);
 
+/// One at a time into one reused SplashEvent (no allocation per event).
+void BM_EventsOneByOneReused(benchmark::State& state) {
+  const splash::Bed bed = splash::Model::builtin("dem2d-dry").bed(0.0, 0.0);
+  const double fr = froude_for(bed, 5.0);
+  splash::Generator g(1);
+  splash::SplashEvent event;
+  for (auto _ : state) {
+    bed.sample(fr, theta, g, event);
+    benchmark::DoNotOptimize(event.ejecta.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EventsOneByOneReused);
+
 void BM_Moments(benchmark::State& state) {
   const splash::Bed bed = splash::Model::builtin("dem2d-dry").bed(0.0, 0.0);
   for (auto _ : state) benchmark::DoNotOptimize(bed.moments(40.0, theta));

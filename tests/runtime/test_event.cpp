@@ -285,6 +285,33 @@ TEST(Event, TheSameSeedGivesTheSameEventsAndBatchesEqualScalarCalls) {
   EXPECT_EQ(g1.next(), g2.next());           // and both consumed the same draws
 }
 
+TEST(Event, AReusedEventIsTheEventDrawnAfresh) {
+  // sample(fr, theta, g, event) replaces everything of the event it is given: a rebound with many
+  // ejecta followed by impacts without either leaves no trace of the first.
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  splash::Generator g1(7), g2(7);
+  splash::SplashEvent reused;
+  int changed_state = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double fr = i % 2 ? 80.0 : 1.0, theta = (10.0 + (i % 80)) * deg;  // many ejecta, then none
+    const splash::SplashEvent fresh = bed.sample(fr, theta, g1);
+    const bool had_ejecta = !reused.ejecta.empty(), had_rebound = reused.rebound;
+    bed.sample(fr, theta, g2, reused);
+    changed_state += (had_ejecta && fresh.ejecta.empty()) || (had_rebound && !fresh.rebound);
+    ASSERT_EQ(reused.rebound, fresh.rebound) << i;
+    ASSERT_EQ(reused.e, fresh.e) << i;
+    ASSERT_EQ(reused.rebound_velocity.x, fresh.rebound_velocity.x) << i;
+    ASSERT_EQ(reused.rebound_velocity.z, fresh.rebound_velocity.z) << i;
+    ASSERT_EQ(reused.energy_limited, fresh.energy_limited) << i;
+    ASSERT_EQ(reused.ejecta.size(), fresh.ejecta.size()) << i;
+    for (std::size_t k = 0; k < fresh.ejecta.size(); ++k) {
+      ASSERT_EQ(reused.ejecta[k].x, fresh.ejecta[k].x);
+      ASSERT_EQ(reused.ejecta[k].z, fresh.ejecta[k].z);
+    }
+  }
+  EXPECT_GT(changed_state, 50) << "the loop must go from events with ejecta or a rebound to events without";
+}
+
 TEST(Event, ThreadsWithAGeneratorEachDrawWhatTheyWouldAlone) {
   // One Bed shared by four threads, each with its own generator: the events of each equal those its
   // generator gives alone, so a run depends on the seeds, not on the threads.
