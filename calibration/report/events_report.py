@@ -10,6 +10,7 @@ Needs Debian's python3-matplotlib and python3-numpy (scripts/setup installs them
 import argparse
 import csv
 import json
+import math
 import os
 from collections import defaultdict
 
@@ -40,6 +41,8 @@ def load(folder):
             if r["rebound"] == "1":
                 points[point]["e"].append(float(r["e"]))
                 points[point]["rebound_angle"].append(float(r["rebound_angle_deg"]))
+                points[point]["rebound_vz"].append(
+                    float(r["e"]) * point[1] * math.sin(math.radians(float(r["rebound_angle_deg"]))))
     with open(os.path.join(folder, "ejecta.csv"), newline="") as f:
         for g in csv.DictReader(f):
             p = points[point_of[g["id"]]]
@@ -70,6 +73,27 @@ def overlap(a, b, bins):
     if ha.sum() == 0 or hb.sum() == 0:
         return float("nan")
     return float(np.minimum(ha / ha.sum(), hb / hb.sum()).sum())
+
+
+def slow_rebounds_table(dem, sample):
+    """Rebounds too slow to rise 1 d (vertical speed below sqrt(2 g d)), which the DEM does not count as
+    rebounds, in the DEM's and in the model's sample, at each angle's three lowest Froude numbers."""
+    lines = ["", "## Rebounds that cannot rise 1 d", "",
+             "The DEM counts a rebound only when the grain rises 1 d above the bed, and records its velocity "
+             "as it leaves; the model's families are not cut by that rule (docs/distributions.md, the "
+             "slow-rebound misfit). Share of the rebounds whose recorded or sampled vertical speed could "
+             "not lift them 1 d, e Fr sin(rebound angle) < sqrt(2):", "",
+             "| theta (deg) | Fr | DEM | model |", "|---|---|---|---|"]
+    for theta in sorted({t for t, _ in dem}):
+        for fr in sorted(fr for t, fr in dem if t == theta)[:3]:
+            a, b = dem[(theta, fr)]["rebound_vz"], sample[(theta, fr)]["rebound_vz"]
+            if not a or not b:
+                continue
+            slow_a = sum(v < math.sqrt(2.0) for v in a)
+            slow_b = sum(v < math.sqrt(2.0) for v in b)
+            lines.append(f"| {theta:g} | {fr:g} | {slow_a} of {len(a)} ({100 * slow_a / len(a):.0f} %) | "
+                         f"{100 * slow_b / len(b):.1f} % |")
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -130,6 +154,7 @@ def main():
         for (theta, fr), overlaps in rows:
             f.write(f"| {theta:g} | {fr:g} | " + " | ".join(f"{o:.2f} ({n:.2f})" for o, n in overlaps) + " |\n")
         f.write("\n![events](events_histograms.png)\n")
+        f.write(slow_rebounds_table(dem, sample))
 
 
 if __name__ == "__main__":
