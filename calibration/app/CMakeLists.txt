@@ -5,5 +5,10 @@ target_include_directories(splash_calibrate PRIVATE "${PROJECT_SOURCE_DIR}/inclu
                                                    "${PROJECT_SOURCE_DIR}/src")
 set_target_properties(splash_calibrate PROPERTIES OUTPUT_NAME splash-calibrate)
 install(TARGETS splash_calibrate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# The reports evaluate the fitted and the paper's laws with the runtime library itself, through the
+# Python package over the shared library (src/python).
+add_dependencies(splash_calibrate splash)
 target_compile_definitions(splash_calibrate PRIVATE
-  SPLASH_REPORT_DIR="${PROJECT_SOURCE_DIR}/calibration/report")
+  SPLASH_REPORT_DIR="${PROJECT_SOURCE_DIR}/calibration/report"
+  SPLASH_PYTHON_DIR="${PROJECT_SOURCE_DIR}/src/python"
+  SPLASH_SHARED_LIBRARY="$<TARGET_FILE:splash>")

@@ -56,9 +56,11 @@ std::string json_power_law(const std::optional<fit::BrokenPowerLaw>& law) {
 /// and DIR/fit.json.
 void run_report_script(const char* script, const std::vector<std::string>& results, const std::string& dir,
                        const std::vector<std::string>& checks = {}) {
-  // Debian's interpreter, which has python3-matplotlib (another python3 may come first on PATH).
-  std::string command = std::string("/usr/bin/python3 '") + SPLASH_REPORT_DIR + "/" + script + "' --fit '" + dir +
-                        "/fit.json' --out '" + dir + "'";
+  // Debian's interpreter, which has python3-matplotlib (another python3 may come first on PATH), with
+  // the library's Python package, so that the scripts evaluate laws by the library itself.
+  std::string command = std::string("PYTHONPATH='") + SPLASH_PYTHON_DIR + "' SPLASH_LIBRARY='" + SPLASH_SHARED_LIBRARY +
+                        "' /usr/bin/python3 '" + SPLASH_REPORT_DIR + "/" + script + "' --fit '" + dir + "/fit.json' --out '" +
+                        dir + "'";
   for (const auto& r : results) command += " --results '" + r + "'";
   for (const auto& c : checks) command += " --check '" + c + "'";
   if (std::system(command.c_str()) != 0) {

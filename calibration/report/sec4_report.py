@@ -23,48 +23,45 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import splash  # noqa: E402  (the runtime library's package)
 from results_io import load_impacts, mean_se  # noqa: E402  (beside this script)
 
 # The paper's one-variable laws: Eqs. 13-14 (Co at Omega = 1 %) and 20-21 (Omega at Co = 100).
 PAPER = {"Fr_c0": 12.0, "Co_c": 5.0, "beta1": 0.40, "beta2": 0.45, "Omega_c": 1e-4, "delta1": 0.125, "delta2": 0.11}
-# The paper's combined law, Eqs. 22-25 with one beta and one delta (models/ralaiarisoa2022.toml).
-PAPER_COMBINED = {"A": 0.87, "B": 0.72, "A_z": 0.30, "B_z": 0.15, "Fr_c0": 12.0, "alpha": 0.61, "Co_c0": 5.0, "beta_Frc": 0.4, "beta_N0": 0.4,
-                  "delta_Frc": 0.125, "delta_N0": 0.125, "Omega0": 0.01}
 
 
 class Law:
-    """The fitted combined law, evaluated as the runtime library does."""
+    """A model's mean laws (Eqs. 8-11, 22-30), evaluated by the runtime library through its Python
+    package (splash-calibrate sets PYTHONPATH and SPLASH_LIBRARY): the fitted model file, or the
+    paper's (ralaiarisoa2022). Angles in degrees, as the results files give them."""
 
-    def __init__(self, fit):
-        self.v = {k: (fit[k]["value"] if isinstance(fit[k], dict) else fit[k])
-                  for k in ("A", "B", "Fr_c0", "alpha", "Co_c0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0", "Omega0")}
-        n0_break = fit.get("Co_c0_N0", {}).get("value", 0.0)  # N0's own break; 0: the law's one
-        self.v["Co_c0_N0"] = n0_break if n0_break > 0 else self.v["Co_c0"]
+    def __init__(self, name_or_path):
+        self.model = splash.Model(name_or_path, range_policy="extrapolate")
 
-    def factors(self, co, omega):
-        v = self.v
-        if co <= 0 or omega <= 0:
-            return 1.0, 1.0
-        lc, lo = math.log(co / v["Co_c0"]), math.log(omega / v["Omega0"])
-        rise = math.exp(v["beta_Frc"] * lc + v["delta_Frc"] * lo)
-        fall = math.exp(-(v["beta_N0"] * math.log(co / v["Co_c0_N0"]) + v["delta_N0"] * lo))
-        return max(1.0, rise), min(1.0, fall)
-
-    def n0_dry(self, theta):
-        e = self.v["A"] - self.v["B"] * math.sin(math.radians(theta))
-        return self.v["alpha"] * max(0.0, 1 - e * e)
+    def _detail(self, co, omega, theta):
+        return self.model.ejecta_detail(60.0, math.radians(theta), co, omega)
 
     def fr_c(self, co, omega):
-        return self.v["Fr_c0"] * self.factors(co, omega)[0]
+        return self._detail(co, omega, 10.0)["fr_c"]
 
     def n0(self, co, omega, theta):
-        return self.n0_dry(theta) * self.factors(co, omega)[1]
+        return self._detail(co, omega, theta)["n0"]
+
+    def n0_factor(self, co, omega, theta):
+        """N0 / N0^(0): what the cohesion does to the slope (Fr* = Fr times it)."""
+        return self.n0(co, omega, theta) / self.n0(0.0, 0.0, theta)
 
     def n_ej(self, fr, theta, co, omega):
-        return self.n0(co, omega, theta) * max(0.0, fr - self.fr_c(co, omega))
+        """N_ej at Froude numbers fr (a number or an array)."""
+        return self.model.ejecta(np.asarray(fr, dtype=float), math.radians(theta), co, omega)
+
+    def rebound(self, theta):
+        """Eqs. 8-9: (e, e_z) at theta."""
+        e, e_z = self.model.rebound(math.radians(theta))
+        return float(e[0]), float(e_z[0])
 
 
-PAPER_LAW = Law(PAPER_COMBINED)
+PAPER_LAW = Law("ralaiarisoa2022")
 
 
 def broken(law, x):
@@ -113,12 +110,12 @@ def ejecta_figure(impacts, fit, law, variable, fixed, theta, path, title):
             ax.plot(xs, line["N0"]["value"] * np.maximum(0, xs - line["Fr_c"]["value"]), "--", color=colour, lw=1)
         co, omega = (val, fixed) if variable == "Co" else (fixed, val)
         xs = np.linspace(0, fr.max(), 200)
-        ax.plot(xs, [PAPER_LAW.n_ej(x, theta, co, omega) for x in xs], ":", color=colour, lw=0.8)
-        scale = law.factors(co, omega)[1]
+        ax.plot(xs, PAPER_LAW.n_ej(xs, theta, co, omega), ":", color=colour, lw=0.8)
+        scale = law.n0_factor(co, omega, theta)
         inset.errorbar(fr * scale, m, yerr=se, fmt="o", ms=2.5, color=colour)
     xs = np.linspace(0, ax.get_xlim()[1], 100)
-    inset.plot(xs, law.n0_dry(theta) * np.maximum(0, xs - law.v["Fr_c0"]), "k-", lw=1)
-    inset.plot(xs, PAPER_LAW.n0_dry(theta) * np.maximum(0, xs - PAPER_LAW.v["Fr_c0"]), "k:", lw=1)
+    inset.plot(xs, law.n_ej(xs, theta, 0.0, 0.0), "k-", lw=1)
+    inset.plot(xs, PAPER_LAW.n_ej(xs, theta, 0.0, 0.0), "k:", lw=1)
     inset.set_xlabel("Fr* = Fr N0 / N0^(0)", fontsize=7)
     inset.set_ylabel("N_ej", fontsize=7)
     inset.tick_params(labelsize=6)
@@ -186,8 +183,9 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
     plt.close(fig)
 
 
-def rebound_figure(impacts, fit, fixed_omega, path):
-    """Fig. 4: e and e_z at Fr = 60 against Co, one curve per angle; lines: Eqs. 8-9, this fit."""
+def rebound_figure(impacts, law, fixed_omega, path):
+    """Fig. 4: e and e_z at Fr = 60 against Co, one curve per angle; lines: Eqs. 8-9, this fit's and the
+    paper's."""
     by = defaultdict(list)  # (packing, theta, Co): the rebounds; each packing its own curves
     for r in impacts:
         if r["rebound"] and r["fr"] == 60 and r["omega"] == fixed_omega and r["co"] > 0:
@@ -198,8 +196,7 @@ def rebound_figure(impacts, fit, fixed_omega, path):
     packings = sorted({p for p, _, _ in by})
     angles = sorted({t for _, t, _ in by})
     for i, theta in enumerate(angles):
-        for ax, key, law in ((axes[0], "e", fit["A"]["value"] - fit["B"]["value"] * math.sin(math.radians(theta))),
-                             (axes[1], "e_z", fit["A_z"]["value"] / math.sin(math.radians(theta)) - fit["B_z"]["value"])):
+        for ax, key, fitted in zip(axes, ("e", "e_z"), law.rebound(theta)):
             for k, packing in enumerate(packings):
                 pts = sorted(c for p, t, c in by if t == theta and p == packing)
                 m, err = zip(*(mean_se([r[key] for r in by[(packing, theta, c)]]) for c in pts))
@@ -208,9 +205,8 @@ def rebound_figure(impacts, fit, fixed_omega, path):
                             mfc=None if first else "none", lw=1.2 if first else 0.7, capsize=2, color=f"C{i}",
                             label=f"{theta:g} deg" + (f", packing {packing}" if len(packings) > 1 else "")
                             if first or i == 0 else None)
-            ax.axhline(law, color=f"C{i}", ls="--", lw=0.8)
-        for ax, paper in ((axes[0], PAPER_COMBINED["A"] - PAPER_COMBINED["B"] * math.sin(math.radians(theta))),
-                          (axes[1], PAPER_COMBINED["A_z"] / math.sin(math.radians(theta)) - PAPER_COMBINED["B_z"])):
+            ax.axhline(fitted, color=f"C{i}", ls="--", lw=0.8)
+        for ax, paper in zip(axes, PAPER_LAW.rebound(theta)):
             ax.axhline(paper, color=f"C{i}", ls="-.", lw=0.8)
     for ax, name in zip(axes, ("e", "e_z")):
         ax.set_xscale("log")
@@ -252,8 +248,8 @@ def rescaled_figure(impacts, fixed_omega, path):
                         color=cmap(i / max(1, len(cos) - 1) * 0.9), label=f"Co = {co:g}" if j == 0 else None)
         # The paper's law (Eqs. 11, 22-24): N_ej / (1 - e^2) the same at every angle.
         xs = np.linspace(0, max(fr for (c, _, fr) in by if c == co), 100)
-        f_c, f_n = PAPER_LAW.factors(co, fixed_omega)
-        ax.plot(xs, PAPER_LAW.v["alpha"] * f_n * np.maximum(0, xs - PAPER_LAW.v["Fr_c0"] * f_c), ":",
+        e_ref = PAPER_LAW.rebound(10.0)[0]  # any angle: the ratio does not depend on it
+        ax.plot(xs, PAPER_LAW.n_ej(xs, 10.0, co, fixed_omega) / (1.0 - e_ref * e_ref), ":",
                 color=cmap(i / max(1, len(cos) - 1) * 0.9), lw=0.8)
     ax.set_xlabel("Fr")
     ax.set_ylabel("N_ej / (1 - e^2)")
@@ -280,10 +276,10 @@ def check_figure(checks, law, theta, path):
         fr, m, se = (np.array(c) for c in zip(*pts))
         ax.errorbar(fr, m, yerr=se, fmt="o", color=f"C{i}", capsize=2, label=f"DEM, Co = {co:g}, Omega = {100 * omega:g} %")
         xs = np.linspace(0, fr.max(), 200)
-        ax.plot(xs, [law.n_ej(x, theta, co, omega) for x in xs], f"C{i}-", lw=1, label="prediction (this fit, Eqs. 22-25)")
-        ax.plot(xs, [PAPER_LAW.n_ej(x, theta, co, omega) for x in xs], "k:", lw=1, label="the paper's law (Eqs. 22-25)")
+        ax.plot(xs, law.n_ej(xs, theta, co, omega), f"C{i}-", lw=1, label="prediction (this fit, Eqs. 22-25)")
+        ax.plot(xs, PAPER_LAW.n_ej(xs, theta, co, omega), "k:", lw=1, label="the paper's law (Eqs. 22-25)")
         for f_, m_, se_ in zip(fr, m, se):
-            rows.append((co, omega, f_, m_, se_, law.n_ej(f_, theta, co, omega)))
+            rows.append((co, omega, f_, m_, se_, float(law.n_ej(f_, theta, co, omega)[0])))
     ax.set_xlabel("Fr")
     ax.set_ylabel("mean N_ej")
     ax.legend(fontsize=7)
@@ -333,14 +329,14 @@ def main():
         packing = packing_seed(folder)
         impacts += [dict(r, packing=packing) for r in load_impacts(folder)]
     checks = [r for folder in args.check for r in load_impacts(folder)]
-    law = Law(fit)
+    law = Law(fit["model"])
     theta = fit["theta_ref"]
     out = args.out
     figures = []
     co_series = [s for s in fit["series"] if s["variable"] == "Co"]
     omega_series = [s for s in fit["series"] if s["variable"] == "Omega"]
     for s in co_series:
-        if rebound_figure(impacts, fit, s["fixed"], os.path.join(out, "fig4_rebound.png")):
+        if rebound_figure(impacts, law, s["fixed"], os.path.join(out, "fig4_rebound.png")):
             figures.append(("Fig. 4: rebound against Co", "fig4_rebound.png"))
         ejecta_figure(impacts, fit, law, "Co", s["fixed"], theta, os.path.join(out, "fig5_ejecta_co.png"),
                       f"theta = {theta:g} deg, Omega = {100 * s['fixed']:g} % (dashed: each bed's Eq. 10; dotted: the paper's law)")

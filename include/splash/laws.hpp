@@ -45,7 +45,8 @@ struct CohesionLaw {
   double delta_frc = 0.125;  ///< Omega exponent of Fr_c (delta1 of Eq. 20)
   double delta_n0 = 0.125;   ///< Omega exponent of N0 (delta2 of Eq. 21)
   /// N0's own critical cohesion number at Omega0, for beds whose slope and threshold break apart (this
-  /// project's DEM: docs/reproduction/sec4.md); 0, the default, means co_c0, the paper's single break.
+  /// project's DEM: docs/reproduction/sec4.md); 0 (the default) or less means co_c0, the paper's single
+  /// break. Dimensionless, like co_c0; model files require it > 0 where given.
   /// (Last, so that initialisers in the order above keep their meaning.)
   double co_c0_n0 = 0.0;
 };

@@ -155,8 +155,9 @@ class SPLASH_API Bed {
 
   /// One splash event of an impact (Fr >= 0, theta in (0, pi/2] rad) drawn with `g` (event.hpp gives
   /// the families and the energy bound). Inputs are checked as by ejecta(); throws Error when the model
-  /// has no [distributions]. Reproducible: the same generator state gives the same event on every
-  /// platform. Thread-safe with one generator per thread.
+  /// has no [distributions]. Reproducible: the same generator state gives the same event, on every
+  /// platform whose libm gives the same exp, log, sin and cos (docs/distributions.md). Thread-safe with
+  /// one generator per thread.
   SplashEvent sample(double fr, double theta, Generator& g) const;
   /// The same event into `event`, whose previous contents are replaced: a caller drawing one impact at
   /// a time keeps one SplashEvent and its ejecta's storage, instead of an allocation per event.

@@ -1,7 +1,9 @@
 // Drawing from the distribution families of distributions.hpp, reproducibly. A Lagrangian saltation
 // code draws, at every impact, from these families; the same seed must give the same draws on every
 // platform and compiler, which the standard library's distributions do not promise. So the library
-// brings its generator (xoshiro256**, seeded through splitmix64) and its own transformations.
+// brings its generator (xoshiro256**, seeded through splitmix64: the same bits everywhere) and its own
+// transformations, whose elementary functions are libm's (the same draws wherever libm gives the same
+// values: docs/distributions.md).
 //
 // A Generator is a small value: give each thread its own (seeded differently, or split() from one),
 // and the draws of a run depend on the seeds alone, not on the number of threads.
