@@ -14,8 +14,9 @@
 namespace splash {
 namespace {
 
-/// How many times an ejectum's speed is drawn again when it would exceed the energy left.
-constexpr int energy_redraws = 16;
+/// How many times an ejectum is drawn in all when its speed would exceed the energy left or it would
+/// not rise (EventLaws::rise).
+constexpr int ejectum_draws = 16;
 
 struct EventSink {
   SplashEvent& event;
@@ -53,7 +54,8 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
   double energy = fr * fr;  // kinetic energy in units of m g d / 2
   double energy_left = 1.0;  // the fraction of it left in the bed
-  if (g.uniform() < c.rebound_probability) {
+  const double min_vz = model.min_rise_vz;
+  if (g.uniform() < c.bounce_probability) {
     const double e = c.e_sd > 0.0 ? detail::truncated_normal(c.e_mean, c.e_sd, 0.0, 1.0, g) : c.e_mean;
     const double z = c.e_sd > 0.0 ? (e - c.e_mean) / c.e_sd : 0.0;  // e's standardised parent normal
     const double rho = laws.e_angle_correlation;
@@ -61,11 +63,12 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
                                                   c.rebound_angle_sd * std::sqrt(1.0 - rho * rho), 0.0, detail::pi_hi, g);
     const double speed = e * fr;
     const detail::SinCos direction = detail::sincos_half_turn(angle);
-    sink.rebound(e, speed * direction.cos, speed * direction.sin);
+    // A bounce too slow to rise is caught by the bed: no rebound, but its energy did not splash the bed.
+    if (!(min_vz > 0.0 && speed * direction.sin < min_vz)) sink.rebound(e, speed * direction.cos, speed * direction.sin);
     energy -= speed * speed;
     energy_left = 1.0 - e * e;
   }
-  // Eq. 11 event by event: the ejecta follow the energy the rebound left in the bed.
+  // Eq. 11 event by event: the ejecta follow the energy the bounce left in the bed.
   const double n_event = c.energy_left_mean > 0.0 ? n_mean * energy_left / c.energy_left_mean : n_mean;
   const double n = laws.count == CountFamily::poisson
                        ? detail::poisson(n_event, g)
@@ -76,18 +79,23 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   const double angle_sd_given_speed = c.ejection_angle_sd * std::sqrt(1.0 - rho * rho);
   bool limited = false;
   for (double k = 0.0; k < n; k += 1.0) {
-    double z = 0.0, speed = 0.0;
-    bool fits = false;
-    for (int attempt = 0; attempt < energy_redraws && !fits; ++attempt) {
-      limited = limited || attempt > 0;
-      z = detail::standard_normal(g);
+    double speed = 0.0;
+    detail::SinCos direction{};
+    bool drawn = false;
+    for (int attempt = 0; attempt < ejectum_draws && !drawn; ++attempt) {
+      const double z = detail::standard_normal(g);
       speed = std::exp(c.ln_speed + laws.ln_speed_sd * z);
-      fits = speed * speed <= energy;
+      if (speed * speed > energy) {
+        limited = true;
+        continue;
+      }
+      if (min_vz > 0.0 && speed <= min_vz) continue;  // too slow to rise at any angle
+      const double angle = detail::truncated_normal(c.ejection_angle + rho * c.ejection_angle_sd * z,
+                                                    angle_sd_given_speed, 0.0, detail::pi_hi, g);
+      direction = detail::sincos_half_turn(angle);
+      drawn = !(min_vz > 0.0 && speed * direction.sin < min_vz);
     }
-    if (!fits) break;  // the energy left cannot launch another grain
-    const double angle = detail::truncated_normal(c.ejection_angle + rho * c.ejection_angle_sd * z,
-                                                  angle_sd_given_speed, 0.0, detail::pi_hi, g);
-    const detail::SinCos direction = detail::sincos_half_turn(angle);
+    if (!drawn) break;  // the energy left cannot launch another grain that rises
     sink.ejectum(speed * direction.cos, speed * direction.sin);
     energy -= speed * speed;
   }
@@ -103,7 +111,9 @@ EventFamilies Bed::families(double fr, double theta) const {
   const EventLaws& laws = *model_->data.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model_->data, fr, theta, chi_);
   EventFamilies f;
-  f.rebound_probability = c.rebound_probability;
+  f.bounce_probability = c.bounce_probability;
+  f.rebound_probability = c.bounce_probability * detail::rising_bounce_share(model_->data, c, fr);
+  f.min_vz = model_->data.min_rise_vz;
   // e's spread vanishes only where Eq. 8 gives e = 0 (A = B at normal incidence): a point mass at 0.
   f.e = {c.e_mean, c.e_sd > 0.0 ? c.e_sd : 1e-300, 0.0, 1.0};
   f.rebound_angle = {c.rebound_angle, c.rebound_angle_sd, 0.0, detail::pi_hi};

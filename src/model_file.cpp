@@ -134,6 +134,9 @@ std::optional<EventLaws> read_distributions(ModelReader& root) {
   if (!table) return std::nullopt;
   ModelReader reader(root.origin(), *table, "distributions");
   EventLaws laws;
+  if (reader.find("rise")) {
+    laws.rise = reader.number("rise", [](double x) { return x >= 0.0 && std::isfinite(x); }, "finite and >= 0 (grain diameters)");
+  }
   {
     ModelReader rebound(root.origin(), *reader.subtable("rebound", true), "distributions.rebound");
     laws.rebound_logit = read_predictor(rebound, "probability_logit");
@@ -165,7 +168,7 @@ std::optional<EventLaws> read_distributions(ModelReader& root) {
                                                                         "angle_sd_deg", "speed_angle_correlation"}
                               : ejecta_distribution_keys);
   }
-  reader.reject_unknown({"rebound", "ejecta"});
+  reader.reject_unknown({"rise", "rebound", "ejecta"});
   return laws;
 }
 
@@ -266,7 +269,10 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.ejecta = read_ejecta(root);
   data.cohesion = read_cohesion(root);
   data.distributions = read_distributions(root);
-  if (data.distributions) data.e_floor = normal_end(-1.0 / data.distributions->e_cv);
+  if (data.distributions) {
+    data.e_floor = normal_end(-1.0 / data.distributions->e_cv);
+    data.min_rise_vz = std::sqrt(2.0 * data.distributions->rise);
+  }
   data.range = read_range(root);
   // The mean restitution may not exceed 1 anywhere in the calibrated range; e(theta) = A - B sin(theta)
   // is largest at the lowest angle.

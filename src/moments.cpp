@@ -1,6 +1,7 @@
 // Moments of the splash event (Bed::moments): closed forms where the families have them (the count,
-// the log-normal speed, e's truncated normal), Gauss-Legendre quadrature (Boost.Math's nodes) where they do not (the
-// truncated angles, the speed-angle correlation, an average over impact speeds).
+// the log-normal speed, e's truncated normal), Gauss-Legendre quadrature (Boost.Math's nodes) where they
+// do not (the truncated angles, the speed-angle correlation, the rise cut of rebounds and ejecta,
+// rise_cut.hpp, an average over impact speeds).
 //
 // Each impact's moments are first gathered as raw moments E[X], E[X^2] with the weight that averages
 // them over impacts: the rebound probability for rebound quantities, the mean ejecta count for
@@ -9,31 +10,15 @@
 
 #include "event_laws.hpp"
 #include "model_impl.hpp"
+#include "rise_cut.hpp"
 #include "validate.hpp"
-
-#include <boost/math/quadrature/gauss.hpp>
 
 #include <cmath>
 
 namespace splash {
 namespace {
 
-using Rule = boost::math::quadrature::gauss<double, 20>;
-
-/// sum over Gauss-Legendre nodes x (weights w) on [a, b] cut in `panels` equal panels of f(x, w).
-template <typename F>
-void integrate(double a, double b, int panels, F&& f) {
-  const double h = (b - a) / panels;
-  const auto& x = Rule::abscissa();
-  const auto& w = Rule::weights();
-  for (int k = 0; k < panels; ++k) {
-    const double centre = a + (k + 0.5) * h, half = 0.5 * h;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      f(centre - half * x[i], half * w[i]);
-      f(centre + half * x[i], half * w[i]);
-    }
-  }
-}
+using detail::integrate;
 
 /// E[X], E[X^2] of one quantity.
 struct Raw {
@@ -59,15 +44,19 @@ struct AngleRaw {
   }
 };
 
-/// Truncated to (0, pi); the quadrature spans the normal's mass within 9 sd, which holds all but 2e-19.
-AngleRaw truncated_angle(double mu, double sd) {
-  const double lo = std::fmax(0.0, mu - 9.0 * sd), hi = std::fmin(detail::pi_hi, mu + 9.0 * sd);
+/// An angle's normal(mu, sd) truncated to (0, pi), restricted to the window where it rises: its raw
+/// moments there, and `share`, the window's part of the truncated normal (closed form). The quadrature
+/// spans the normal's mass within 9 sd, which holds all but 2e-19.
+AngleRaw angle_in_window(double mu, double sd, detail::RiseWindow window, double& share) {
   AngleRaw r;
+  share = detail::window_share(mu, sd, window);
+  if (!(share > 0.0)) return r;
+  const double lo = std::fmax(window.lo, mu - 9.0 * sd), hi = std::fmin(window.hi, mu + 9.0 * sd);
   if (lo >= hi) {  // all of the mass beyond one end: the truncated normal sits on that end
-    const double a = mu <= 0.0 ? 0.0 : detail::pi_hi;
+    const double a = mu <= window.lo ? window.lo : window.hi;
     r.angle = {a, a * a};
     r.cos = {std::cos(a), std::cos(a) * std::cos(a)};
-    r.sin = {0.0, 0.0};
+    r.sin = {std::sin(a), std::sin(a) * std::sin(a)};
     return r;
   }
   double mass = 0.0;
@@ -86,29 +75,33 @@ AngleRaw truncated_angle(double mu, double sd) {
   return r;
 }
 
-/// A quantity x(z) of a standard normal z restricted to [z_lo, z_hi], and an angle correlated with z:
-/// angle | z normal(mu + rho sd z, sd sqrt(1 - rho^2)) truncated to (0, pi) (event.hpp's rebound and
-/// ejecta). Raw moments of the angle and of x cos(angle), x sin(angle) (x's own are closed forms).
-struct CorrelatedRaw {
-  Raw x_cos, x_sin;
+/// Raw moments of a rise-cut pair (rise_cut.hpp: speed scale x(z), an angle correlated with z) over
+/// the draws that rise: of x, the angle, x cos(angle) and x sin(angle).
+struct PairRaw {
+  Raw x, x_cos, x_sin;
   AngleRaw angle;
 };
 
 template <typename X>
-CorrelatedRaw correlated(double z_lo, double z_hi, X&& x_of, double mu, double sd, double rho) {
-  CorrelatedRaw r;
-  const double sd_given_z = sd * std::sqrt(1.0 - rho * rho);
+PairRaw rising_pair_raw(const detail::RisingPair& p, X&& x_of) {
+  PairRaw r;
+  const double sd = p.angle_sd_given_z();
   double mass = 0.0;
-  integrate(std::fmax(z_lo, -9.0), std::fmin(z_hi, 9.0), 8, [&](double z, double w) {
-    const double density = w * std::exp(-0.5 * z * z);
+  detail::for_each_z_node(p.z_lo, p.z_hi, p.z_cut, [&](double z, double w) {
     const double x = x_of(z);
-    const AngleRaw a = truncated_angle(mu + rho * sd * z, sd_given_z);
+    double share = 0.0;
+    const AngleRaw a = angle_in_window(p.angle_centre_given(z), sd, detail::rise_window(p.scale * x, p.min_vz), share);
+    const double density = w * share;
+    if (!(density > 0.0)) return;
     mass += density;
+    r.x.add({x, x * x}, density);
     r.angle.add(a, density);
     r.x_cos.add({x * a.cos.m1, x * x * a.cos.m2}, density);
     r.x_sin.add({x * a.sin.m1, x * x * a.sin.m2}, density);
   });
-  for (Raw* q : {&r.x_cos, &r.x_sin, &r.angle.angle, &r.angle.cos, &r.angle.sin}) q->scale(1.0 / mass);
+  if (mass > 0.0) {
+    for (Raw* q : {&r.x, &r.x_cos, &r.x_sin, &r.angle.angle, &r.angle.cos, &r.angle.sin}) q->scale(1.0 / mass);
+  }
   return r;
 }
 
@@ -135,18 +128,21 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   const EventLaws& laws = *model.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
 
-  // Rebound: e = e_mean + e_sd z on [0, 1] (its moments closed forms), its angle correlated with z.
-  r.probability = c.rebound_probability;
-  r.e = {c.e.m1, c.e.m2};
+  // Rebound: a bounce that rises; e = e_mean + e_sd z on [0, 1], its angle correlated with z.
+  const double min_vz = model.min_rise_vz;
+  r.probability = c.bounce_probability * detail::rising_bounce_share(model, c, fr);
   if (c.e_sd > 0.0) {
-    const CorrelatedRaw reb = correlated(
-        -c.e_mean / c.e_sd, (1.0 - c.e_mean) / c.e_sd, [&](double z) { return c.e_mean + c.e_sd * z; },
-        c.rebound_angle, c.rebound_angle_sd, laws.e_angle_correlation);
+    const PairRaw reb = rising_pair_raw(detail::bounce_pair(c.e_mean, c.e_sd, fr, c.rebound_angle, c.rebound_angle_sd,
+                                                            laws.e_angle_correlation, min_vz),
+                                        [&](double z) { return c.e_mean + c.e_sd * z; });
+    r.e = min_vz > 0.0 ? reb.x : Raw{c.e.m1, c.e.m2};  // without the cut, e's own closed forms
     r.rebound_angle = reb.angle;
     r.rebound_vx = reb.x_cos;
     r.rebound_vz = reb.x_sin;
-  } else {  // e fixed: the angle is its own truncated normal
-    r.rebound_angle = truncated_angle(c.rebound_angle, c.rebound_angle_sd);
+  } else {  // e fixed: the angle is its own truncated normal, within its window
+    double share = 0.0;
+    r.e = {c.e_mean, c.e_mean * c.e_mean};
+    r.rebound_angle = angle_in_window(c.rebound_angle, c.rebound_angle_sd, detail::rise_window(c.e_mean * fr, min_vz), share);
     r.rebound_vx = {c.e_mean * r.rebound_angle.cos.m1, r.e.m2 * r.rebound_angle.cos.m2};
     r.rebound_vz = {c.e_mean * r.rebound_angle.sin.m1, r.e.m2 * r.rebound_angle.sin.m2};
   }
@@ -155,10 +151,10 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   r.rebound_vz.m1 *= fr;
   r.rebound_vz.m2 *= fr * fr;
 
-  // Count: given the event's energy left in the bed (1 - e^2, or 1 without a rebound) its mean is
+  // Count: given the event's energy left in the bed (1 - e^2, or 1 without a bounce) its mean is
   // lambda = N_ej (1 - e^2) / E[1 - e^2]; E[N^2] = E[lambda] + E[lambda^2] (1 + 1/k for the negative
   // binomial).
-  const double p = c.rebound_probability;
+  const double p = c.bounce_probability;
   const double left2 = p * (1.0 - 2.0 * c.e.m2 + c.e.m4) + (1.0 - p);  // E[(1 - e^2)^2]
   const double lambda2 = c.energy_left_mean > 0.0 ? n_mean * n_mean * left2 / (c.energy_left_mean * c.energy_left_mean)
                                                   : n_mean * n_mean;
@@ -166,13 +162,14 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   r.count = {n_mean, n_mean + lambda2 * dispersion};
   r.count_mean = n_mean;
 
-  // An ejectum: ln(speed) = mu + sigma z, the angle correlated with z (event.hpp). Its speed moments
-  // are the log-normal's closed forms.
+  // An ejectum that rises: ln(speed) = mu + sigma z, the angle correlated with z (event.hpp). Without
+  // the cut its speed moments are the log-normal's closed forms.
   const double sigma = laws.ln_speed_sd;
-  r.speed = {std::exp(c.ln_speed + 0.5 * sigma * sigma), std::exp(2.0 * c.ln_speed + 2.0 * sigma * sigma)};
-  const CorrelatedRaw ej = correlated(
-      -HUGE_VAL, HUGE_VAL, [&](double z) { return std::exp(c.ln_speed + sigma * z); }, c.ejection_angle,
-      c.ejection_angle_sd, laws.speed_angle_correlation);
+  const PairRaw ej = rising_pair_raw(
+      detail::ejectum_pair(c.ln_speed, sigma, c.ejection_angle, c.ejection_angle_sd, laws.speed_angle_correlation, min_vz),
+      [&](double z) { return std::exp(c.ln_speed + sigma * z); });
+  r.speed = min_vz > 0.0 ? ej.x
+                         : Raw{std::exp(c.ln_speed + 0.5 * sigma * sigma), std::exp(2.0 * c.ln_speed + 2.0 * sigma * sigma)};
   r.ejection_angle = ej.angle;
   r.ejection_vx = ej.x_cos;
   r.ejection_vz = ej.x_sin;
