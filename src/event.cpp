@@ -15,7 +15,7 @@ namespace splash {
 namespace {
 
 /// How many times an ejectum is drawn in all when its speed would exceed the energy left or it would
-/// not rise (EventLaws::rise).
+/// not rise (EventLaws::ejecta_rise).
 constexpr int ejectum_draws = 16;
 
 struct EventSink {
@@ -54,8 +54,7 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
   double energy = fr * fr;  // kinetic energy in units of m g d / 2
   double energy_left = 1.0;  // the fraction of it left in the bed
-  const double min_vz = model.min_rise_vz;
-  if (g.uniform() < c.bounce_probability) {
+  if (g.uniform() < c.rebound_probability) {
     const double e = c.e_sd > 0.0 ? detail::truncated_normal(c.e_mean, c.e_sd, 0.0, 1.0, g) : c.e_mean;
     const double z = c.e_sd > 0.0 ? (e - c.e_mean) / c.e_sd : 0.0;  // e's standardised parent normal
     const double rho = laws.e_angle_correlation;
@@ -63,12 +62,11 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
                                                   c.rebound_angle_sd * std::sqrt(1.0 - rho * rho), 0.0, detail::pi_hi, g);
     const double speed = e * fr;
     const detail::SinCos direction = detail::sincos_half_turn(angle);
-    // A bounce too slow to rise is caught by the bed: no rebound, but its energy did not splash the bed.
-    if (!(min_vz > 0.0 && speed * direction.sin < min_vz)) sink.rebound(e, speed * direction.cos, speed * direction.sin);
+    sink.rebound(e, speed * direction.cos, speed * direction.sin);
     energy -= speed * speed;
     energy_left = 1.0 - e * e;
   }
-  // Eq. 11 event by event: the ejecta follow the energy the bounce left in the bed.
+  // Eq. 11 event by event: the ejecta follow the energy the rebound left in the bed.
   const double n_event = c.energy_left_mean > 0.0 ? n_mean * energy_left / c.energy_left_mean : n_mean;
   const double n = laws.count == CountFamily::poisson
                        ? detail::poisson(n_event, g)
@@ -77,6 +75,7 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
                                         : 0.0);
   const double rho = laws.speed_angle_correlation;
   const double angle_sd_given_speed = c.ejection_angle_sd * std::sqrt(1.0 - rho * rho);
+  const double min_vz = model.min_ejecta_vz;
   bool limited = false;
   for (double k = 0.0; k < n; k += 1.0) {
     double speed = 0.0;
@@ -111,9 +110,8 @@ EventFamilies Bed::families(double fr, double theta) const {
   const EventLaws& laws = *model_->data.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model_->data, fr, theta, chi_);
   EventFamilies f;
-  f.bounce_probability = c.bounce_probability;
-  f.rebound_probability = c.bounce_probability * detail::rising_bounce_share(model_->data, c, fr);
-  f.min_vz = model_->data.min_rise_vz;
+  f.rebound_probability = c.rebound_probability;
+  f.min_ejecta_vz = model_->data.min_ejecta_vz;
   // e's spread vanishes only where Eq. 8 gives e = 0 (A = B at normal incidence): a point mass at 0.
   f.e = {c.e_mean, c.e_sd > 0.0 ? c.e_sd : 1e-300, 0.0, 1.0};
   f.rebound_angle = {c.rebound_angle, c.rebound_angle_sd, 0.0, detail::pi_hi};

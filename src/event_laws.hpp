@@ -5,7 +5,6 @@
 
 #include "kernels.hpp"
 #include "model_impl.hpp"
-#include "rise_cut.hpp"
 #include "validate.hpp"
 
 #include <cmath>
@@ -47,14 +46,12 @@ inline TruncatedMoments truncated_normal_moments(double mu, double sigma, double
 
 /// The families' parameters at one impact (angles in radians).
 struct ImpactCentres {
-  double bounce_probability;  ///< of a bounce, risen or caught (the logistic law)
+  double rebound_probability;
   double e_mean;  ///< the parent normal's centre, Eq. 8 (clipped to [0, 1] where a fit extrapolates)
   double e_sd;
   TruncatedMoments e;  ///< E[e^k] of the truncated normal (e_mean^k when e_sd = 0)
-  /// E[1 - e^2] over the event, the events without a bounce counting 1 (the impactor's energy all left
-  /// in the bed), a caught bounce 1 - e^2 like a rebound (the bed received the same energy; the cut
-  /// does not enter, so this stays a closed form): the count's mean is N_ej (1 - e^2) /
-  /// energy_left_mean, so that its mean stays N_ej.
+  /// E[1 - e^2] over the event, the no-rebound events counting 1 (the impactor's energy all left in
+  /// the bed): the count's mean is N_ej (1 - e^2) / energy_left_mean, so that its mean stays N_ej.
   double energy_left_mean;
   double rebound_angle;
   double rebound_angle_sd;
@@ -75,31 +72,18 @@ inline ImpactCentres impact_centres(const ModelData& model, double fr, double th
   const double s = sin_impact_angle(theta);
   const double e = std::fmin(1.0, std::fmax(0.0, restitution(model.rebound, s)));
   ImpactCentres c;
-  c.bounce_probability = 1.0 / (1.0 + std::exp(-predict(laws.rebound_logit, ln_fr, s, chi)));
+  c.rebound_probability = 1.0 / (1.0 + std::exp(-predict(laws.rebound_logit, ln_fr, s, chi)));
   c.e_mean = e;
   c.e_sd = laws.e_cv * e;
   c.e = c.e_sd > 0.0 ? truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0, model.e_floor)
                      : TruncatedMoments{e, e * e, e * e * e, e * e * e * e};
-  c.energy_left_mean = c.bounce_probability * (1.0 - c.e.m2) + (1.0 - c.bounce_probability);
+  c.energy_left_mean = c.rebound_probability * (1.0 - c.e.m2) + (1.0 - c.rebound_probability);
   c.rebound_angle = predict(laws.rebound_angle_deg, ln_fr, s, chi) * radians_per_degree;
   c.rebound_angle_sd = laws.rebound_angle_sd_deg * radians_per_degree;
   c.ln_speed = predict(laws.ln_speed, ln_fr, s, chi);
   c.ejection_angle = predict(laws.ejection_angle_deg, ln_fr, s, chi) * radians_per_degree;
   c.ejection_angle_sd = laws.ejection_angle_sd_deg * radians_per_degree;
   return c;
-}
-
-/// The share of an impact's bounces that rise (1 without a cut).
-inline double rising_bounce_share(const ModelData& model, const ImpactCentres& c, double fr) {
-  const double min_vz = model.min_rise_vz;
-  if (!(min_vz > 0.0)) return 1.0;
-  if (c.e_sd > 0.0) {
-    const double e_mean = c.e_mean, e_sd = c.e_sd;
-    return rising_fraction(
-        bounce_pair(e_mean, e_sd, fr, c.rebound_angle, c.rebound_angle_sd, model.distributions->e_angle_correlation, min_vz),
-        [&](double z) { return e_mean + e_sd * z; });
-  }
-  return window_share(c.rebound_angle, c.rebound_angle_sd, rise_window(c.e_mean * fr, min_vz));
 }
 
 /// Throws Error for a model that gives means only.

@@ -127,16 +127,15 @@ LinearPredictor read_predictor(ModelReader& reader, std::string_view key) {
 const std::initializer_list<std::string_view> rebound_distribution_keys = {"probability_logit", "e_cv", "angle_deg",
                                                                            "angle_sd_deg", "e_angle_correlation"};
 const std::initializer_list<std::string_view> ejecta_distribution_keys = {
-    "count", "count_shape", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation"};
+    "count", "count_shape", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation", "rise"};
+
+
 
 std::optional<EventLaws> read_distributions(ModelReader& root) {
   const toml::table* table = root.subtable("distributions", false);
   if (!table) return std::nullopt;
   ModelReader reader(root.origin(), *table, "distributions");
   EventLaws laws;
-  if (reader.find("rise")) {
-    laws.rise = reader.number("rise", [](double x) { return x >= 0.0 && std::isfinite(x); }, "finite and >= 0 (grain diameters)");
-  }
   {
     ModelReader rebound(root.origin(), *reader.subtable("rebound", true), "distributions.rebound");
     laws.rebound_logit = read_predictor(rebound, "probability_logit");
@@ -163,12 +162,16 @@ std::optional<EventLaws> read_distributions(ModelReader& root) {
     laws.ejection_angle_deg = read_predictor(ejecta, "angle_deg");
     laws.ejection_angle_sd_deg = ejecta.number("angle_sd_deg", positive, "> 0");
     laws.speed_angle_correlation = ejecta.number("speed_angle_correlation", correlation, "in (-1, 1)");
+    if (ejecta.find("rise")) {
+      laws.ejecta_rise = ejecta.number("rise", [](double x) { return x >= 0.0 && std::isfinite(x); },
+                                       "finite and >= 0 (grain diameters)");
+    }
     ejecta.reject_unknown(laws.count == CountFamily::poisson
                               ? std::initializer_list<std::string_view>{"count", "ln_speed", "ln_speed_sd", "angle_deg",
-                                                                        "angle_sd_deg", "speed_angle_correlation"}
+                                                                        "angle_sd_deg", "speed_angle_correlation", "rise"}
                               : ejecta_distribution_keys);
   }
-  reader.reject_unknown({"rise", "rebound", "ejecta"});
+  reader.reject_unknown({"rebound", "ejecta"});
   return laws;
 }
 
@@ -271,7 +274,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.distributions = read_distributions(root);
   if (data.distributions) {
     data.e_floor = normal_end(-1.0 / data.distributions->e_cv);
-    data.min_rise_vz = std::sqrt(2.0 * data.distributions->rise);
+    data.min_ejecta_vz = std::sqrt(2.0 * data.distributions->ejecta_rise);
   }
   data.range = read_range(root);
   // The mean restitution may not exceed 1 anywhere in the calibrated range; e(theta) = A - B sin(theta)

@@ -33,7 +33,7 @@ struct ModelData {
   /// e's truncation at 0, standardised, is -1 / e_cv at every impact (e's sd is e_cv times its centre):
   /// its terms are the model's constants, computed once here instead of at every event.
   NormalEnd e_floor;
-  double min_rise_vz = 0.0;  ///< sqrt(2 rise) of the distributions (EventLaws::rise), sqrt(g d)
+  double min_ejecta_vz = 0.0;  ///< sqrt(2 ejecta_rise) of the distributions (EventLaws), sqrt(g d)
   std::vector<std::pair<std::string, double>> uncertainties;  ///< key path -> standard error
 };
 

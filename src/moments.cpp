@@ -128,21 +128,20 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   const EventLaws& laws = *model.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
 
-  // Rebound: a bounce that rises; e = e_mean + e_sd z on [0, 1], its angle correlated with z.
-  const double min_vz = model.min_rise_vz;
-  r.probability = c.bounce_probability * detail::rising_bounce_share(model, c, fr);
+  // Rebound: e = e_mean + e_sd z on [0, 1] (its moments closed forms), its angle correlated with z (a
+  // pair without a cut).
+  r.probability = c.rebound_probability;
+  r.e = {c.e.m1, c.e.m2};
   if (c.e_sd > 0.0) {
-    const PairRaw reb = rising_pair_raw(detail::bounce_pair(c.e_mean, c.e_sd, fr, c.rebound_angle, c.rebound_angle_sd,
-                                                            laws.e_angle_correlation, min_vz),
-                                        [&](double z) { return c.e_mean + c.e_sd * z; });
-    r.e = min_vz > 0.0 ? reb.x : Raw{c.e.m1, c.e.m2};  // without the cut, e's own closed forms
+    const detail::RisingPair pair{-c.e_mean / c.e_sd, (1.0 - c.e_mean) / c.e_sd, -HUGE_VAL, fr, c.rebound_angle,
+                                  c.rebound_angle_sd, laws.e_angle_correlation, 0.0};
+    const PairRaw reb = rising_pair_raw(pair, [&](double z) { return c.e_mean + c.e_sd * z; });
     r.rebound_angle = reb.angle;
     r.rebound_vx = reb.x_cos;
     r.rebound_vz = reb.x_sin;
-  } else {  // e fixed: the angle is its own truncated normal, within its window
+  } else {  // e fixed: the angle is its own truncated normal
     double share = 0.0;
-    r.e = {c.e_mean, c.e_mean * c.e_mean};
-    r.rebound_angle = angle_in_window(c.rebound_angle, c.rebound_angle_sd, detail::rise_window(c.e_mean * fr, min_vz), share);
+    r.rebound_angle = angle_in_window(c.rebound_angle, c.rebound_angle_sd, detail::rise_window(c.e_mean * fr, 0.0), share);
     r.rebound_vx = {c.e_mean * r.rebound_angle.cos.m1, r.e.m2 * r.rebound_angle.cos.m2};
     r.rebound_vz = {c.e_mean * r.rebound_angle.sin.m1, r.e.m2 * r.rebound_angle.sin.m2};
   }
@@ -151,10 +150,10 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   r.rebound_vz.m1 *= fr;
   r.rebound_vz.m2 *= fr * fr;
 
-  // Count: given the event's energy left in the bed (1 - e^2, or 1 without a bounce) its mean is
+  // Count: given the event's energy left in the bed (1 - e^2, or 1 without a rebound) its mean is
   // lambda = N_ej (1 - e^2) / E[1 - e^2]; E[N^2] = E[lambda] + E[lambda^2] (1 + 1/k for the negative
   // binomial).
-  const double p = c.bounce_probability;
+  const double p = c.rebound_probability;
   const double left2 = p * (1.0 - 2.0 * c.e.m2 + c.e.m4) + (1.0 - p);  // E[(1 - e^2)^2]
   const double lambda2 = c.energy_left_mean > 0.0 ? n_mean * n_mean * left2 / (c.energy_left_mean * c.energy_left_mean)
                                                   : n_mean * n_mean;
@@ -166,9 +165,10 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   // the cut its speed moments are the log-normal's closed forms.
   const double sigma = laws.ln_speed_sd;
   const PairRaw ej = rising_pair_raw(
-      detail::ejectum_pair(c.ln_speed, sigma, c.ejection_angle, c.ejection_angle_sd, laws.speed_angle_correlation, min_vz),
+      detail::ejectum_pair(c.ln_speed, sigma, c.ejection_angle, c.ejection_angle_sd, laws.speed_angle_correlation,
+                           model.min_ejecta_vz),
       [&](double z) { return std::exp(c.ln_speed + sigma * z); });
-  r.speed = min_vz > 0.0 ? ej.x
+  r.speed = model.min_ejecta_vz > 0.0 ? ej.x
                          : Raw{std::exp(c.ln_speed + 0.5 * sigma * sigma), std::exp(2.0 * c.ln_speed + 2.0 * sigma * sigma)};
   r.ejection_angle = ej.angle;
   r.ejection_vx = ej.x_cos;

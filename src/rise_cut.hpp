@@ -1,9 +1,10 @@
-// The rise cut of a splash event's velocities (EventLaws::rise): a rebound or an ejectum counts only
-// when its vertical speed can lift it `rise` grain diameters, v_z = v sin(angle) >= sqrt(2 rise) in
-// units of sqrt(g d). Both velocities are a pair of a speed v(z), increasing in a standard normal z
-// (e Fr with e = mean + sd z; exp(mu + sigma z)), and an angle whose normal, given z, has centre
-// mu_a + rho sd_a z and sd sd_a sqrt(1 - rho^2), truncated to (0, pi) (event.hpp). What the cut keeps
-// of such a pair is an integral over z of the angle's mass in the window where it rises.
+// The rise cut of the ejecta's velocities (EventLaws::ejecta_rise): an ejectum counts only when its
+// vertical speed can lift it `rise` grain diameters, v_z = v sin(angle) >= sqrt(2 rise) in units of
+// sqrt(g d). A velocity of the splash event is a pair of a speed v(z), increasing in a standard normal
+// z (an ejectum's exp(mu + sigma z); a rebound's e Fr, e = mean + sd z, which has no cut), and an
+// angle whose normal, given z, has centre mu_a + rho sd_a z and sd sd_a sqrt(1 - rho^2), truncated to
+// (0, pi) (event.hpp). What the cut keeps of such a pair is an integral over z of the angle's mass in
+// the window where it rises.
 //
 // Shared by the moments (moments.cpp) and the fit of the families to the DEM (calibration/fit/
 // event_fit.cpp), so that the fitted likelihood and the moments integrate the same cut the same way.
@@ -91,13 +92,6 @@ struct RisingPair {
   double angle_centre_given(double z) const { return angle_centre + rho * angle_sd * z; }
   double angle_sd_given_z() const { return angle_sd * std::sqrt(1.0 - rho * rho); }
 };
-
-/// A bounce's (e Fr, angle) as a pair, x(z) = e_mean + e_sd z on [0, 1] (e_sd > 0); angles in radians.
-inline RisingPair bounce_pair(double e_mean, double e_sd, double fr, double angle, double angle_sd, double rho,
-                              double min_vz) {
-  const double z_cut = min_vz > 0.0 ? (min_vz / fr - e_mean) / e_sd : -HUGE_VAL;
-  return {-e_mean / e_sd, (1.0 - e_mean) / e_sd, z_cut, fr, angle, angle_sd, rho, min_vz};
-}
 
 /// An ejectum's (speed, angle) as a pair, x(z) = exp(ln_speed + ln_speed_sd z); angles in radians.
 inline RisingPair ejectum_pair(double ln_speed, double ln_speed_sd, double angle, double angle_sd, double rho,

@@ -233,11 +233,25 @@ void write_model_sample(const std::string& folder, const std::string& model_file
   campaign::write_results(folder, std::move(sample));
 }
 
+/// The rise the campaigns counted ejecta by ([measurement] rise), which the distributions' rise cut
+/// takes over so that they draw what the DEM counts; campaigns that count differently cannot be pooled.
+double common_rise(const std::vector<campaign::CampaignSpec>& specs) {
+  const double rise = specs.front().measure.rise;
+  for (const auto& s : specs) {
+    if (s.measure.rise != rise) {
+      throw campaign::CampaignError("campaigns " + specs.front().name + " and " + s.name +
+                                    " count ejecta at different rises ([measurement] rise): their distributions cannot be pooled");
+    }
+  }
+  return rise;
+}
+
 /// The distributions of the splash event, or nothing (with the reason printed) for too few records.
 std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::ImpactRecord>& records, const fit::Estimate& A,
-                                               const fit::Estimate& B, const fit::Estimate& A_z, const fit::Estimate& B_z) {
+                                               const fit::Estimate& B, const fit::Estimate& A_z, const fit::Estimate& B_z,
+                                               double rise) {
   try {
-    fit::EventFit f = fit::fit_events(records, splash::ReboundLaw{A.value, B.value, A_z.value, B_z.value});
+    fit::EventFit f = fit::fit_events(records, splash::ReboundLaw{A.value, B.value, A_z.value, B_z.value}, rise);
     const splash::EventLaws& l = f.laws;
     std::printf("distributions (%zu ejecta):\n", f.ejecta);
     std::printf("  rebound logit [%.3f, %.3f, %.3f], e_cv %.3f +- %.3f, rebound angle [%.1f, %.1f, %.1f] sd %.1f deg, "
@@ -257,6 +271,8 @@ std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::Impac
       for (const auto& [name, n] : *wins) std::printf(" %s %d", name.c_str(), n);
       std::printf("\n");
     }
+    std::printf("  rise cut %.3g d: %zu of %zu ejecta launched too slowly to rise (cut %s)\n", rise, f.ejecta_outside_rise,
+                f.ejecta, l.ejecta_rise > 0.0 ? "applied" : "not applied: over 10 %");
     for (const auto& g : f.goodness) {
       std::printf("  KS %-15s %.4f over %zu (5 %% critical %.4f)\n", g.quantity.c_str(), g.ks_distance, g.n, g.ks_critical);
     }
@@ -280,7 +296,7 @@ int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spe
   fit::add_packing_spread(f, packings.fits, {&fit::DryFit::A, &fit::DryFit::B, &fit::DryFit::A_z, &fit::DryFit::B_z,
                                              &fit::DryFit::fr_c, &fit::DryFit::alpha});
   const std::string name = std::filesystem::path(output).stem().string();
-  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z);
+  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, spec.measure.rise);
   write_model(fit::dry_model_toml(name, f, events ? &*events : nullptr, spec, today()), output);
   std::printf("%zu impacts, %zu rebounds, %d bootstrap refits; wrote %s\n", f.impacts, f.rebounds, f.bootstrap_samples,
               output.c_str());
@@ -402,7 +418,7 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
   }
   print_packing_laws(packings);
   const std::string name = std::filesystem::path(output).stem().string();
-  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z);
+  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, common_rise(specs));
   write_model(fit::moist_model_toml(name, f, events ? &*events : nullptr, specs, today()), output);
   std::printf("wrote %s\n", output.c_str());
   if (!report_dir.empty()) {

@@ -14,4 +14,6 @@ add_library(splash_fit STATIC
   model_writer.cpp)
 target_link_libraries(splash_fit PUBLIC splash_campaign Eigen3::Eigen PRIVATE PkgConfig::GSL)
 target_include_directories(splash_fit PUBLIC "${PROJECT_SOURCE_DIR}/calibration"
-                                      PRIVATE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_BINARY_DIR}/include")
+                                      PRIVATE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_BINARY_DIR}/include"
+                                              # the rise cut's integrals, shared with the runtime's moments
+                                              "${PROJECT_SOURCE_DIR}/src")

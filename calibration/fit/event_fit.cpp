@@ -4,6 +4,7 @@
 #include "least_squares.hpp"
 #include "family_fit.hpp"
 #include "maximum_likelihood.hpp"
+#include "rise_cut.hpp"  // the runtime's rise cut, integrated as the moments integrate it
 
 #include <splash/distributions.hpp>
 #include <splash/laws.hpp>
@@ -19,12 +20,10 @@ namespace fit {
 namespace {
 
 constexpr double inv_sqrt2 = 0.70710678118654752440;
-
-/// Phi(b) - Phi(a) from whichever tail keeps its digits.
-double normal_mass(double a, double b) {
-  return a > 0.0 ? 0.5 * (std::erfc(a * inv_sqrt2) - std::erfc(b * inv_sqrt2))
-                 : 0.5 * (std::erfc(-b * inv_sqrt2) - std::erfc(-a * inv_sqrt2));
-}
+constexpr double radians_per_degree = 0.017453292519943295769;
+/// The largest share of the ejecta launched below the rise cut for the cut to apply to them.
+constexpr double rise_cut_tolerance = 0.1;
+using splash::detail::normal_mass;
 
 /// ln pdf of normal(mu, sigma) truncated to [lo, hi] at x: the likelihoods' inner loop (every record at
 /// every evaluation), so on erfc and log directly rather than through splash::pdf(TruncatedNormal).
@@ -55,6 +54,14 @@ struct Regressors {
 
 splash::LinearPredictor predictor(const Eigen::VectorXd& b, const Regressors& x) {
   return {b[0], b[1], b[2], x.cohesive ? b[3] : 0.0};
+}
+
+/// A predictor's coefficients as the regressors order them (the inverse of `predictor`).
+Eigen::VectorXd coefficients_of(const splash::LinearPredictor& c, const Regressors& x) {
+  Eigen::VectorXd v(x.size());
+  v.head(3) << c.c0, c.c_ln_fr, c.c_sin;
+  if (x.cohesive) v[3] = c.c_cohesion;
+  return v;
 }
 
 std::array<double, 4> errors(const Eigen::VectorXd& se, const Regressors& x) {
@@ -150,24 +157,33 @@ struct CorrelatedAngle {
   double sd = 0.0, sd_se = 0.0, rho = 0.0, rho_se = 0.0;
 };
 
+/// The angle's law from a fit whose parameters from `first` on are the predictor's k coefficients,
+/// gamma and ln tau (degrees).
+CorrelatedAngle correlated_angle_of(const LikelihoodFit& f, Eigen::Index first, const Regressors& regressors) {
+  const Eigen::Index k = regressors.size();
+  const double gamma = f.value[first + k], tau = std::exp(f.value[first + k + 1]);
+  CorrelatedAngle a;
+  a.sd = std::hypot(gamma, tau);
+  a.rho = gamma / a.sd;
+  a.centre = predictor(f.value.segment(first, k), regressors);
+  a.centre_se = errors(f.standard_error.segment(first, k), regressors);
+  // The delta method from (gamma, ln tau) to s and rho.
+  const Eigen::Matrix2d c = f.covariance.block(first + k, first + k, 2, 2);
+  const double s3 = a.sd * a.sd * a.sd;
+  const Eigen::Vector2d ds{gamma / a.sd, tau * tau / a.sd}, drho{tau * tau / s3, -gamma * tau * tau / s3};
+  a.sd_se = std::sqrt(ds.dot(c * ds));
+  a.rho_se = std::sqrt(drho.dot(c * drho));
+  return a;
+}
+
 CorrelatedAngle fit_correlated_angle(const Eigen::MatrixXd& x, const Eigen::VectorXd& z, const Eigen::VectorXd& angle,
                                      const Regressors& regressors, const std::string& quantity, EventFit& out) {
   const Eigen::Index k = regressors.size(), n = x.rows();
   Eigen::MatrixXd xa(n, k + 1);
   xa << x, z;
   const LikelihoodFit f = truncated_regression(xa, angle, 0.0, 180.0);
-  const double gamma = f.value[k], tau = std::exp(f.value[k + 1]);
-  CorrelatedAngle a;
-  a.sd = std::hypot(gamma, tau);
-  a.rho = gamma / a.sd;
-  a.centre = predictor(f.value, regressors);
-  a.centre_se = errors(f.standard_error, regressors);
-  // The delta method from (gamma, ln tau) to s and rho.
-  const Eigen::Matrix2d c = f.covariance.bottomRightCorner(2, 2);
-  const double s3 = a.sd * a.sd * a.sd;
-  const Eigen::Vector2d ds{gamma / a.sd, tau * tau / a.sd}, drho{tau * tau / s3, -gamma * tau * tau / s3};
-  a.sd_se = std::sqrt(ds.dot(c * ds));
-  a.rho_se = std::sqrt(drho.dot(c * drho));
+  const CorrelatedAngle a = correlated_angle_of(f, 0, regressors);
+  const double tau = std::exp(f.value[k + 1]);
   const Eigen::VectorXd mu = xa * f.value.head(k + 1);
   std::vector<double> u;
   for (Eigen::Index j = 0; j < n; ++j) u.push_back(truncated_cdf(angle[j], mu[j], tau, 0.0, 180.0));
@@ -195,6 +211,15 @@ void fit_rebound_angle(const std::vector<const campaign::ImpactRecord*>& rebound
   out.rebound_angle_sd_se = a.sd_se;
   out.laws.e_angle_correlation = a.rho;
   out.e_angle_correlation_se = a.rho_se;
+}
+
+void store_ejection_angle(const CorrelatedAngle& a, EventFit& out) {
+  out.laws.ejection_angle_deg = a.centre;
+  out.ejection_angle_se = a.centre_se;
+  out.laws.ejection_angle_sd_deg = a.sd;
+  out.ejection_angle_sd_se = a.sd_se;
+  out.laws.speed_angle_correlation = a.rho;
+  out.correlation_se = a.rho_se;
 }
 
 /// ln(speed) by least squares, then the angle given the standardised ln(speed).
@@ -229,12 +254,123 @@ void fit_ejecta_velocities(const std::vector<campaign::ImpactRecord>& records, c
   out.goodness.push_back(ks("ln_speed", std::move(u)));
 
   const CorrelatedAngle a = fit_correlated_angle(x, z, angle, regressors, "ejection_angle", out);
-  out.laws.ejection_angle_deg = a.centre;
-  out.ejection_angle_se = a.centre_se;
-  out.laws.ejection_angle_sd_deg = a.sd;
-  out.ejection_angle_sd_se = a.sd_se;
-  out.laws.speed_angle_correlation = a.rho;
-  out.correlation_se = a.rho_se;
+  store_ejection_angle(a, out);
+}
+
+/// The records' impact points (Co, Omega, theta, Fr), each with its regressors: the rise cut's share
+/// depends on the point only, so the likelihoods integrate it once a point.
+struct ImpactPoints {
+  std::vector<Eigen::RowVectorXd> x;
+  std::map<std::tuple<double, double, double, double>, std::size_t> index;
+  std::size_t of(const campaign::ImpactRecord& r, const Regressors& regressors) {
+    const auto [it, added] = index.try_emplace({r.co, r.omega, r.theta_deg, r.fr}, x.size());
+    if (added) x.push_back(regressors(r));
+    return it->second;
+  }
+};
+
+/// Replaces a quantity's goodness of fit.
+void set_goodness(EventFit& out, GoodnessOfFit g) {
+  for (auto& old : out.goodness) {
+    if (old.quantity == g.quantity) {
+      old = std::move(g);
+      return;
+    }
+  }
+  out.goodness.push_back(std::move(g));
+}
+
+/// The truncated normal's cdf on the angles (degrees) that rise at speed v.
+double rising_angle_cdf(double angle, double mu, double sigma, double speed, double min_vz) {
+  const splash::detail::RiseWindow w = splash::detail::rise_window(speed, min_vz);
+  return truncated_cdf(angle, mu, sigma, w.lo / radians_per_degree, w.hi / radians_per_degree);
+}
+
+/// The ejecta that rose by the cut: their impact point, ln(speed) and angle (degrees).
+struct RisenSample {
+  std::vector<std::size_t> point;
+  std::vector<double> value, angle;
+};
+
+/// The ejecta that rose by the cut, ln(speed) and the angle's law fitted together by maximum
+/// likelihood: ln f(ln speed) + ln f(angle | speed) - ln M(point), M the share of the point's ejecta
+/// that rise; started from the fit without the cut. Ejecta whose velocity cannot rise are left out.
+void fit_rising_ejecta(const std::vector<campaign::ImpactRecord>& records, const Regressors& regressors, double min_vz,
+                       EventFit& out) {
+  ImpactPoints points;
+  RisenSample sample;
+  for (const auto& r : records) {
+    for (const auto& ej : r.outcome.ejecta) {
+      if (!(ej.vz >= min_vz)) continue;
+      sample.point.push_back(points.of(r, regressors));
+      sample.value.push_back(std::log(ej.speed));
+      sample.angle.push_back(ej.angle_deg);
+    }
+  }
+  const Eigen::Index k = regressors.size();
+  // p = [speed predictor (k), ln sigma, angle predictor (k), gamma, ln tau].
+  auto pair_at = [&](const Eigen::VectorXd& p, std::size_t j) {
+    const double gamma = p[2 * k + 1], tau = std::exp(p[2 * k + 2]), sd = std::hypot(gamma, tau);
+    return splash::detail::ejectum_pair(points.x[j].dot(p.head(k)), std::exp(p[k]),
+                                        points.x[j].dot(p.segment(k + 1, k)) * radians_per_degree,
+                                        sd * radians_per_degree, gamma / sd, min_vz);
+  };
+  auto x_of_at = [&](const Eigen::VectorXd& p, std::size_t j) {
+    const double mu = points.x[j].dot(p.head(k)), sigma = std::exp(p[k]);
+    return [mu, sigma](double z) { return std::exp(mu + sigma * z); };
+  };
+  const splash::EventLaws& l = out.laws;
+  Eigen::VectorXd start(2 * k + 3), step(2 * k + 3);
+  start << coefficients_of(l.ln_speed, regressors), std::log(l.ln_speed_sd), coefficients_of(l.ejection_angle_deg, regressors),
+      l.speed_angle_correlation * l.ejection_angle_sd_deg,
+      std::log(l.ejection_angle_sd_deg * std::sqrt(1.0 - l.speed_angle_correlation * l.speed_angle_correlation));
+  step.setConstant(0.5);
+  step.head(k).setConstant(0.01);
+  step[k] = step[2 * k + 2] = 0.02;
+  const LikelihoodFit f = maximise_likelihood(
+      [&](const Eigen::VectorXd& p) {
+        const double sigma = std::exp(p[k]), gamma = p[2 * k + 1], tau = std::exp(p[2 * k + 2]);
+        const std::size_t n_points = points.x.size();
+        std::vector<double> log_share(n_points), mu(n_points), centre(n_points);
+        for (std::size_t j = 0; j < n_points; ++j) {
+          const double m = splash::detail::rising_fraction(pair_at(p, j), x_of_at(p, j));
+          if (!(m > 0.0)) return HUGE_VAL;
+          log_share[j] = std::log(m);
+          mu[j] = points.x[j].dot(p.head(k));
+          centre[j] = points.x[j].dot(p.segment(k + 1, k));
+        }
+        double nll = 0.0;
+        for (std::size_t i = 0; i < sample.value.size(); ++i) {
+          const std::size_t j = sample.point[i];
+          const double z = (sample.value[i] - mu[j]) / sigma;
+          nll += 0.5 * z * z + std::log(sigma) -
+                 log_truncated_pdf(sample.angle[i], centre[j] + gamma * z, tau, 0.0, 180.0) + log_share[j];
+        }
+        return nll;
+      },
+      start, step);
+  out.laws.ln_speed = predictor(f.value.head(k), regressors);
+  out.ln_speed_se = errors(f.standard_error.head(k), regressors);
+  out.laws.ln_speed_sd = std::exp(f.value[k]);
+  out.ln_speed_sd_se = out.laws.ln_speed_sd * f.standard_error[k];
+  const CorrelatedAngle a = correlated_angle_of(f, k + 1, regressors);
+  store_ejection_angle(a, out);
+  // Probability transforms given that the ejectum rose: ln speed's by the cut's integral up to it
+  // (the whole integral once a point), the angle's on the angles that rise at that speed.
+  std::vector<double> u_speed, u_angle, total(points.x.size());
+  for (std::size_t j = 0; j < points.x.size(); ++j) {
+    total[j] = splash::detail::rising_integral(pair_at(f.value, j), x_of_at(f.value, j), HUGE_VAL);
+  }
+  const double sigma = out.laws.ln_speed_sd, gamma = f.value[2 * k + 1], tau = std::exp(f.value[2 * k + 2]);
+  for (std::size_t i = 0; i < sample.value.size(); ++i) {
+    const std::size_t j = sample.point[i];
+    const double z = (sample.value[i] - points.x[j].dot(f.value.head(k))) / sigma;
+    u_speed.push_back(splash::detail::rising_integral(pair_at(f.value, j), x_of_at(f.value, j), z) / total[j]);
+    u_angle.push_back(rising_angle_cdf(sample.angle[i], points.x[j].dot(f.value.segment(k + 1, k)) + gamma * z, tau,
+                                       std::exp(sample.value[i]), min_vz));
+  }
+  set_goodness(out, ks("ln_speed", std::move(u_speed)));
+  set_goodness(out, ks("ejection_angle", std::move(u_angle)));
 }
 
 /// Poisson and negative binomial counts around each impact's mean.
@@ -354,8 +490,10 @@ campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double 
   return r;
 }
 
-EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound) {
+EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise) {
+  if (!(rise >= 0.0 && std::isfinite(rise))) throw FitError("the rise cut must be finite and >= 0 (grain diameters)");
   EventFit out;
+  const double min_vz = std::sqrt(2.0 * rise);
   std::vector<const campaign::ImpactRecord*> rebounds;
   Regressors regressors;
   for (const auto& r : records) {
@@ -376,7 +514,14 @@ EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const sp
   fit_rebound_angle(rebounds, rebound, regressors, out);
   fit_count_family(records, out);
   compare_families_per_point(records, out);
+  // The cut applies only where the records' launch velocities obey it (see the header); then the fit
+  // without it starts the joint one.
+  for (const auto& r : records) {
+    for (const auto& ej : r.outcome.ejecta) out.ejecta_outside_rise += ej.vz < min_vz;
+  }
+  out.laws.ejecta_rise = out.ejecta_outside_rise <= rise_cut_tolerance * static_cast<double>(out.ejecta) ? rise : 0.0;
   fit_ejecta_velocities(records, regressors, out);
+  if (out.laws.ejecta_rise > 0.0) fit_rising_ejecta(records, regressors, min_vz, out);
   require_finite(out);
   return out;
 }

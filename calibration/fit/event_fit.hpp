@@ -12,6 +12,13 @@
 //   ln(ejection speed)    normal regression (least squares is its maximum likelihood);
 //   ejection angle        normal regression on [1, ln Fr, sin theta, z] truncated to (0, 180) deg, z the
 //                         ejectum's standardised ln(speed): the speed-angle correlation.
+// The rise cut (EventLaws::ejecta_rise): the campaigns count an ejectum once its centre rose `rise` d;
+// the cut draws what a launch with v_z >= sqrt(2 rise) gives. It is applied where at most 10 % of the
+// DEM's ejecta were launched slower (they rose while pushed in contact, or left contact above the
+// surface; those are left out of the velocity fits); where more were (the wet beds' ejecta, lifted in
+// bonded clusters) a launch cut would remove what the DEM counts, and there is none. With the cut,
+// (ln speed, ejection angle) are fitted jointly to the ejecta that rose, their likelihood divided by
+// the share of the impact's ejecta that rises.
 // Goodness of fit: the Kolmogorov-Smirnov distance of the probability transforms F(x_i | impact_i)
 // from the uniform, per quantity, and the counts' AIC with and without the energy conditioning.
 #ifndef FIT_EVENT_FIT_HPP
@@ -57,6 +64,9 @@ struct EventFit {
   std::map<std::string, int> speed_family_best, count_family_best;
   std::vector<GoodnessOfFit> goodness;
   std::size_t impacts = 0, rebounds = 0, ejecta = 0;
+  /// Ejecta the DEM counted whose launch velocity cannot rise `rise` d (left out of the velocity fits
+  /// where the cut applies).
+  std::size_t ejecta_outside_rise = 0;
 };
 
 /// A sampled splash event as a campaign record of an impact (fr, theta_deg, co, omega): what a DEM impact
@@ -64,9 +74,10 @@ struct EventFit {
 campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
                                        double omega);
 
-/// Fits the families to `records` with `rebound` the model's Eq. 8-9 law. Impacts are grouped into
-/// points by (Co, Omega, theta, Fr). Throws FitError with too few rebounds or ejecta (30 each).
-EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound);
+/// Fits the families to `records` with `rebound` the model's Eq. 8-9 law and the rise cut `rise`
+/// (grain diameters: the campaigns' count, which the ejecta take where their records obey it; 0: none). Impacts are grouped into points by (Co, Omega, theta, Fr). Throws FitError with too few
+/// rebounds or ejecta (30 each) or a negative rise.
+EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise);
 
 }  // namespace fit
 

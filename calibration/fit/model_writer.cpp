@@ -65,6 +65,9 @@ std::string tally(const std::map<std::string, int>& wins) {
   return (out.empty() ? std::string("none") : out) + " of " + std::to_string(total) + " points";
 }
 
+/// The ejecta's rise cut, if they have one.
+std::string rise_line(double rise) { return rise > 0.0 ? "\nrise = " + num(rise) : std::string(); }
+
 /// [distributions], with the goodness of fit as comments.
 std::string distributions_toml(const EventFit& f) {
   const splash::EventLaws& l = f.laws;
@@ -78,6 +81,8 @@ std::string distributions_toml(const EventFit& f) {
     << "; Poisson without the energy conditioning " << num(f.aic_poisson_point_mean) << "\n"
     << "# Best family by AIC at each point's own records: ejection speeds " << tally(f.speed_family_best)
     << "; counts " << tally(f.count_family_best) << "\n"
+    << "# Rise cut of the ejecta (the campaigns count a grain once it rose 1 d; applied where at most 10 % of the "
+    << "ejecta were launched slower):\n#   " << f.ejecta_outside_rise << " of " << f.ejecta << " launched slower\n"
     << "[distributions.rebound]\n"
     << "probability_logit = " << coefficients(l.rebound_logit, f.cohesion_fitted) << "\ne_cv = " << num(l.e_cv) << "\nangle_deg = "
     << coefficients(l.rebound_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.rebound_angle_sd_deg)
@@ -86,7 +91,7 @@ std::string distributions_toml(const EventFit& f) {
     << "count = " << (l.count == splash::CountFamily::poisson ? "\"poisson\"" : "\"negative_binomial\"\ncount_shape = " + num(l.count_shape))
     << "\nln_speed = " << coefficients(l.ln_speed, f.cohesion_fitted) << "\nln_speed_sd = " << num(l.ln_speed_sd) << "\nangle_deg = "
     << coefficients(l.ejection_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.ejection_angle_sd_deg)
-    << "\nspeed_angle_correlation = " << num(l.speed_angle_correlation) << "\n\n";
+    << "\nspeed_angle_correlation = " << num(l.speed_angle_correlation) << rise_line(l.ejecta_rise) << "\n\n";
   return o.str();
 }
 

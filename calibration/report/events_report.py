@@ -38,6 +38,7 @@ def load(folder):
             point = (float(r["theta_deg"]), float(r["fr"]))
             point_of[r["id"]] = point
             points[point]["n_ej"].append(int(r["n_ej"]))
+            points[point]["rebounded"].append(r["rebound"] == "1")
             if r["rebound"] == "1":
                 points[point]["e"].append(float(r["e"]))
                 points[point]["rebound_angle"].append(float(r["rebound_angle_deg"]))
@@ -48,6 +49,7 @@ def load(folder):
             p = points[point_of[g["id"]]]
             p["speed"].append(float(g["speed"]))
             p["ejection_angle"].append(float(g["angle_deg"]))
+            p["ejection_vz"].append(float(g["vz"]))
     return points
 
 
@@ -75,24 +77,34 @@ def overlap(a, b, bins):
     return float(np.minimum(ha / ha.sum(), hb / hb.sum()).sum())
 
 
-def slow_rebounds_table(dem, sample):
-    """Rebounds too slow to rise 1 d (vertical speed below sqrt(2 g d)), which the DEM does not count as
-    rebounds, in the DEM's and in the model's sample, at each angle's three lowest Froude numbers."""
-    lines = ["", "## Rebounds that cannot rise 1 d", "",
-             "The DEM counts a rebound only when the grain rises 1 d above the bed, and records its velocity "
-             "as it leaves; the model's families are not cut by that rule (docs/distributions.md, the "
-             "slow-rebound misfit). Share of the rebounds whose recorded or sampled vertical speed could "
-             "not lift them 1 d, e Fr sin(rebound angle) < sqrt(2):", "",
-             "| theta (deg) | Fr | DEM | model |", "|---|---|---|---|"]
+def slow_share(values):
+    """Share of vertical speeds that cannot lift a grain 1 d, v_z < sqrt(2 g d)."""
+    return sum(v < math.sqrt(2.0) for v in values) / len(values) if values else float("nan")
+
+
+def rise_cut_table(dem, sample):
+    """The rise cut at each angle's three lowest Froude numbers: the rebound probability, and the shares
+    of rebounds and of ejecta too slow to rise 1 d, in the DEM and in the model's sample."""
+    lines = ["", "## Grains that cannot rise 1 d", "",
+             "The DEM counts a rebound or an ejectum once the grain rises 1 d, and records its velocity as it "
+             "leaves contact; the model's rise cut (docs/distributions.md) draws only velocities that can rise "
+             "1 d (v_z >= sqrt(2 g d)) for the families whose records obey it (the model file says which). "
+             "Rebound probability, and the share of rebounds and of ejecta whose recorded or sampled v_z "
+             "could not lift them 1 d (DEM / model):", "",
+             "| theta (deg) | Fr | rebound probability | slow rebounds | slow ejecta |", "|---|---|---|---|---|"]
+    pct = lambda x: f"{100 * x:.0f} %" if x == x else "-"  # noqa: E731 (NaN: no grains)
     for theta in sorted({t for t, _ in dem}):
         for fr in sorted(fr for t, fr in dem if t == theta)[:3]:
-            a, b = dem[(theta, fr)]["rebound_vz"], sample[(theta, fr)]["rebound_vz"]
-            if not a or not b:
-                continue
-            slow_a = sum(v < math.sqrt(2.0) for v in a)
-            slow_b = sum(v < math.sqrt(2.0) for v in b)
-            lines.append(f"| {theta:g} | {fr:g} | {slow_a} of {len(a)} ({100 * slow_a / len(a):.0f} %) | "
-                         f"{100 * slow_b / len(b):.1f} % |")
+            a, b = dem[(theta, fr)], sample[(theta, fr)]
+            p_a = sum(a["rebounded"]) / len(a["rebounded"])
+            p_b = sum(b["rebounded"]) / len(b["rebounded"])
+            lines.append(f"| {theta:g} | {fr:g} | {p_a:.2f} / {p_b:.2f} | {pct(slow_share(a['rebound_vz']))} / "
+                         f"{pct(slow_share(b['rebound_vz']))} | {pct(slow_share(a['ejection_vz']))} / "
+                         f"{pct(slow_share(b['ejection_vz']))} |")
+    every = lambda pts, key: [v for p in pts.values() for v in p[key]]  # noqa: E731
+    lines += ["", f"Over every impact: slow rebounds {pct(slow_share(every(dem, 'rebound_vz')))} of the DEM's, "
+              f"{pct(slow_share(every(sample, 'rebound_vz')))} of the model's; slow ejecta "
+              f"{pct(slow_share(every(dem, 'ejection_vz')))} and {pct(slow_share(every(sample, 'ejection_vz')))}."]
     return "\n".join(lines) + "\n"
 
 
@@ -154,7 +166,7 @@ def main():
         for (theta, fr), overlaps in rows:
             f.write(f"| {theta:g} | {fr:g} | " + " | ".join(f"{o:.2f} ({n:.2f})" for o, n in overlaps) + " |\n")
         f.write("\n![events](events_histograms.png)\n")
-        f.write(slow_rebounds_table(dem, sample))
+        f.write(rise_cut_table(dem, sample))
 
 
 if __name__ == "__main__":

@@ -3,27 +3,25 @@
 // A Lagrangian saltation code needs, at every impact, whether the grain rebounds, its rebound
 // velocity, and the velocities of the grains it ejects. A model's means (laws.hpp) fix the centres of
 // these distributions; its [distributions] section fixes their shapes:
-//   - rebound: a bounce, a Bernoulli draw with logit P a linear predictor (below) of ln Fr, sin(theta)
-//     and the bed's cohesion, whose velocity (e, angle) is drawn as below; the bounce is a rebound when
-//     its vertical speed lifts the grain `rise` diameters (EventLaws::rise), otherwise the grain is
-//     caught by the bed: the rebound probability is P times the share of bounces that rise;
+//   - rebound: a Bernoulli draw with logit P a linear predictor (below) of ln Fr, sin(theta) and the
+//     bed's cohesion;
 //   - rebound speed ratio e = |v_out| / |v_in|: normal with the mean of Eq. 8 and sd e_cv times that
 //     mean, truncated to [0, 1] (a rebound never gains energy);
 //   - rebound angle: normal with a linear predictor for its mean (degrees), correlated with e (a
 //     grazing grain that keeps its speed keeps its direction), truncated to (0, 180) degrees (above 90:
 //     thrown back against the impact's direction);
 //   - ejecta count: Poisson or negative binomial; its mean over events is N_ej of Eqs. 10-11 and
-//     22-23, and event by event it follows the energy the bounce left in the bed, N_ej (1 - e^2) /
-//     E[1 - e^2] (Eq. 11 applied to each impact; a caught bounce left as much, no bounce all of it);
+//     22-23, and event by event it follows the energy the rebound left in the bed, N_ej (1 - e^2) /
+//     E[1 - e^2] (Eq. 11 applied to each impact; no rebound leaves all of it);
 //   - each ejectum: ln(speed) normal with a linear predictor for its mean; its angle normal with its
 //     own, correlated with ln(speed) by rho, truncated to (0, 180) degrees; both together truncated to
-//     the velocities that rise `rise` diameters (the count is of grains that rise).
+//     the velocities that rise ejecta_rise diameters (the count is of grains that rise).
 // Velocities are dimensionless, in units of sqrt(g d); x points along the impact's horizontal motion,
 // z upwards. Every grain has the impactor's mass.
 //
 // Energy bound: an event never carries more kinetic energy than the impact brought,
-// e^2 Fr^2 + sum of ejecta |v|^2 <= Fr^2. The bounce draws first (and takes its energy, caught or
-// not); an ejectum whose speed would exceed the energy left, or that would not rise, is drawn again
+// e^2 Fr^2 + sum of ejecta |v|^2 <= Fr^2. The rebound draws first; an ejectum whose speed would
+// exceed the energy left, or that would not rise (the rise cut), is drawn again
 // (up to 16 times in all), and if none fits the event ejects no more grains.
 // Where the bound binds the ejecta count falls below its law; docs/distributions.md gives how often.
 #ifndef SPLASH_EVENT_HPP
@@ -73,10 +71,10 @@ struct EventLaws {
   LinearPredictor ejection_angle_deg;    ///< centre of the ejection angle, degrees
   double ejection_angle_sd_deg = 30.0;   ///< its sd before truncation, degrees, > 0
   double speed_angle_correlation = 0.0;  ///< correlation of ln(speed) and angle, in (-1, 1)
-  /// The height, in grain diameters, a rebound or an ejectum must be able to rise to count (the DEM
-  /// counts a grain once it rises 1 d): rebound and ejecta velocities have v_z >= sqrt(2 rise) in
-  /// units of sqrt(g d). 0: no cut. >= 0.
-  double rise = 0.0;
+  /// The rise cut: the height, in grain diameters, an ejectum must be able to rise to count (the DEM
+  /// counts a grain once it rises 1 d): ejecta velocities have v_z >= sqrt(2 ejecta_rise) in units of
+  /// sqrt(g d); the count, of grains that rise, keeps its law. 0: no cut. >= 0.
+  double ejecta_rise = 0.0;
 };
 
 /// A velocity in the impact's vertical plane, in units of sqrt(g d).
@@ -141,13 +139,12 @@ struct EventMoments {
 /// (distributions.hpp): e; the rebound angle and the ejection angle as their parents' truncated
 /// normals, in radians, before their correlations (given e, or the speed, the centre moves by rho sd z,
 /// z the standardised e or ln speed, and the sd shrinks by sqrt(1 - rho^2)); the count with the mean
-/// energy left in the bed, so its mean is N_ej; the ejection speed. e, the rebound angle, the ejection
-/// speed and angle are the families before the rise cut (EventLaws::rise), which keeps the draws
-/// with v_z >= min_vz.
+/// energy left in the bed, so its mean is N_ej; the ejection speed. The ejection speed and angle are
+/// the families before the rise cut (EventLaws::ejecta_rise), which keeps the ejecta with
+/// v_z >= min_ejecta_vz.
 struct EventFamilies {
-  double rebound_probability = 0.0;  ///< a bounce that rises: bounce_probability times the share that rise
-  double bounce_probability = 0.0;   ///< the logistic law's P, of a bounce whether it rises or not
-  double min_vz = 0.0;               ///< sqrt(2 rise), sqrt(g d)
+  double rebound_probability = 0.0;
+  double min_ejecta_vz = 0.0;  ///< sqrt(2 ejecta_rise), sqrt(g d)
   TruncatedNormal e;
   TruncatedNormal rebound_angle;
   std::variant<Poisson, NegativeBinomial> count;

@@ -17,7 +17,9 @@ namespace {
 
 constexpr double deg = 3.14159265358979323846 / 180.0;
 
-std::string model_text(const std::string& count) {
+/// `rise` (d) is the ejecta's rise cut (none if 0).
+std::string model_text(const std::string& count, double rise = 0.0) {
+  const std::string rise_line = rise > 0.0 ? "\nrise = " + std::to_string(rise) : "";
   return R"(schema = "splash-model/1"
 name = "fit-truth"
 [source]
@@ -50,7 +52,7 @@ ln_speed = [0.8, 0.1, -0.2, 0.3]
 ln_speed_sd = 0.45
 angle_deg = [50.0, 5.0, 15.0, -4.0]
 angle_sd_deg = 25.0
-speed_angle_correlation = -0.3
+speed_angle_correlation = -0.3)" + rise_line + R"(
 [range]
 Fr = [5.0, 120.0]
 theta_deg = [5.0, 90.0]
@@ -115,7 +117,7 @@ void expect_recovers(const splash::Model& model, const fit::EventFit& f) {
 TEST(EventFit, RecoversPoissonFamiliesDrawnByTheRuntime) {
   const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\""), "truth.toml");
   const auto records = draw_impacts(model, 40, 3);
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law());
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 0.0);
   expect_recovers(model, f);
   EXPECT_EQ(f.laws.count, splash::CountFamily::poisson) << "AIC Poisson " << f.aic_poisson << ", NB " << f.aic_negative_binomial;
   // The energy conditioning of the counts is in the truth, so it must win over the point means.
@@ -131,7 +133,7 @@ TEST(EventFit, RecoversAnOverDispersedCount) {
   const splash::Model model =
       splash::Model::from_toml(model_text("count = \"negative_binomial\"\ncount_shape = 3.0"), "truth.toml");
   const auto records = draw_impacts(model, 40, 4);
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law());
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 0.0);
   ASSERT_EQ(f.laws.count, splash::CountFamily::negative_binomial);
   expect_within(f.laws.count_shape, f.count_shape_se, 3.0, "count shape");
 }
@@ -148,7 +150,7 @@ TEST(EventFit, EveryGrainReboundingStillGivesAFiniteLaw) {
       r.outcome.rebound_angle_deg = 40.0;
     }
   }
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law());
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 0.0);
   const splash::LinearPredictor& b = f.laws.rebound_logit;
   const double logit = b.c0 + b.c_ln_fr * std::log(30.0) + b.c_sin * std::sin(20.0 * deg);
   EXPECT_GT(logit, std::log(9.0)) << "P(rebound) above 0.9";
@@ -156,11 +158,45 @@ TEST(EventFit, EveryGrainReboundingStillGivesAFiniteLaw) {
   for (double se : f.rebound_logit_se) EXPECT_TRUE(std::isfinite(se));
 }
 
+TEST(EventFit, RecoversTheFamiliesUnderTheRiseCut) {
+  // Drawn with ejecta_rise = 1 d (ejecta with v_z >= sqrt(2)): the joint fit of (ln speed, angle)
+  // divided by the share that rises must recover the families before the cut; none of the drawn
+  // ejecta lies outside the cut.
+  const splash::Model model =
+      splash::Model::from_toml(model_text("count = \"poisson\"", 1.0), "truth.toml");
+  ASSERT_EQ(model.event_laws()->ejecta_rise, 1.0);
+  const auto records = draw_impacts(model, 25, 8);
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 1.0);
+  EXPECT_EQ(f.laws.ejecta_rise, 1.0);
+  EXPECT_EQ(f.ejecta_outside_rise, 0u);
+  expect_recovers(model, f);
+  EXPECT_THROW(fit::fit_events(records, model.rebound_law(), -1.0), fit::FitError);
+}
+
+TEST(EventFit, TheRiseCutIsLeftOffAFamilyWhoseRecordsDoNotObeyIt) {
+  // Where more than 10 % of the counted ejecta were launched too slowly to rise (wet beds lift bonded
+  // clusters), a launch cut would remove what the DEM counts: the ejecta get none.
+  const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\"", 1.0), "truth.toml");
+  auto records = draw_impacts(model, 8, 9);
+  std::size_t slowed = 0, ejecta = 0;
+  for (auto& r : records) {
+    for (auto& ej : r.outcome.ejecta) {
+      if (ejecta++ % 5 == 0) {  // one in five
+        ej.vz = 0.5;
+        ++slowed;
+      }
+    }
+  }
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 1.0);
+  EXPECT_EQ(f.ejecta_outside_rise, slowed);
+  EXPECT_EQ(f.laws.ejecta_rise, 0.0);
+}
+
 TEST(EventFit, TooFewRecordsAreRefused) {
   const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\""), "truth.toml");
   auto records = draw_impacts(model, 1, 5);
   records.resize(20);
-  EXPECT_THROW(fit::fit_events(records, model.rebound_law()), fit::FitError);
+  EXPECT_THROW(fit::fit_events(records, model.rebound_law(), 0.0), fit::FitError);
 }
 
 }  // namespace

@@ -57,11 +57,11 @@ Omega = [0.0, 0.0]
 
 splash::Model test_event_model() { return splash::Model::from_toml(test_model, "event-test.toml"); }
 
-/// The test model with the rise cut: rebounds and ejecta must be able to rise 1 d (v_z >= sqrt(2)).
+/// The test model with the rise cut: ejecta must be able to rise 1 d (v_z >= sqrt(2)).
 splash::Model rising_test_model() {
   std::string text = test_model;
   text.replace(text.find("name = \"event-test\""), 19, "name = \"event-test-rise\"");
-  text.replace(text.find("[distributions.rebound]"), 23, "[distributions]\nrise = 1.0\n[distributions.rebound]");
+  text.replace(text.find("speed_angle_correlation = -0.4"), 30, "speed_angle_correlation = -0.4\nrise = 1.0");
   return splash::Model::from_toml(text, "event-test-rise.toml");
 }
 
@@ -120,7 +120,7 @@ bool check_impact(const splash::Bed& bed, double fr, double theta, std::uint64_t
   splash::Generator g(seed);
   Tally rebound, e, rebound_angle, rebound_vz, count, speed, angle, vx, vz;
   int limited = 0;
-  const double min_vz = bed.families(fr, theta).min_vz;
+  const splash::EventFamilies families = bed.families(fr, theta);
   for (int i = 0; i < events; ++i) {
     const splash::SplashEvent ev = bed.sample(fr, theta, g);
     limited += ev.energy_limited;
@@ -131,7 +131,6 @@ bool check_impact(const splash::Bed& bed, double fr, double theta, std::uint64_t
       rebound_angle.add(std::atan2(ev.rebound_velocity.z, ev.rebound_velocity.x));
       rebound_vz.add(ev.rebound_velocity.z);
       energy += ev.e * ev.e * fr * fr;
-      EXPECT_GE(ev.rebound_velocity.z, min_vz) << "event " << i << ": a rebound that cannot rise";
     }
     count.add(static_cast<double>(ev.ejecta.size()));
     for (const auto& v : ev.ejecta) {
@@ -141,7 +140,7 @@ bool check_impact(const splash::Bed& bed, double fr, double theta, std::uint64_t
       vx.add(v.x);
       vz.add(v.z);
       energy += s2;
-      EXPECT_GE(v.z, min_vz) << "event " << i << ": an ejectum that cannot rise";
+      EXPECT_GE(v.z, families.min_ejecta_vz) << "event " << i << ": an ejectum that cannot rise";
     }
     EXPECT_LE(energy, fr * fr * (1.0 + 1e-12)) << "event " << i << " carries more energy than the impact";
   }
@@ -200,14 +199,10 @@ TEST(Event, EveryFamilyOfEveryShippedModelIsConsistent) {
       const splash::EventFamilies f = bed.families(fr, theta);
       EXPECT_GT(f.rebound_probability, 0.0);
       EXPECT_LE(f.rebound_probability, 1.0);
-      // Without the rise cut, the moments' and the sampler's e (closed forms of the truncated normal)
-      // are Boost.Math's family.
+      // The moments' and the sampler's e (closed forms of the truncated normal) are Boost.Math's family.
       const splash::EventMoments m = bed.moments(fr, theta);
-      if (f.min_vz == 0.0) {
-        EXPECT_NEAR(splash::mean(f.e), m.e.mean, 1e-12);
-        EXPECT_NEAR(splash::variance(f.e), m.e.variance, 1e-12);
-        EXPECT_EQ(f.rebound_probability, f.bounce_probability);
-      }
+      EXPECT_NEAR(splash::mean(f.e), m.e.mean, 1e-12);
+      EXPECT_NEAR(splash::variance(f.e), m.e.variance, 1e-12);
       family_checks::expect_continuous_family(f.e, 0.0, 1.0, "e");
       family_checks::expect_continuous_family(f.rebound_angle, 0.0, family_checks::pi, "rebound angle");
       family_checks::expect_continuous_family(f.ejection_speed, 0.0, family_checks::inf, "ejection speed");
@@ -257,54 +252,53 @@ TEST(Event, ThePapersModelCarriesTheMoistDemDistributions) {
   EXPECT_EQ(paper->ln_speed_sd, dem->ln_speed_sd);
   EXPECT_EQ(paper->ejection_angle_sd_deg, dem->ejection_angle_sd_deg);
   EXPECT_EQ(paper->speed_angle_correlation, dem->speed_angle_correlation);
-  EXPECT_EQ(paper->rise, dem->rise);
+  EXPECT_EQ(paper->ejecta_rise, dem->ejecta_rise);
 }
 
-/// P(e Fr sin(angle) >= min_vz) of the bounce families at one impact, by a midpoint rule on a fine
-/// grid of (e, angle) with the families' own densities: an integration independent of rise_cut.hpp.
-double brute_force_rising_share(const splash::EventFamilies& f, double fr, double rho) {
-  constexpr int n = 2000;
-  const double pi = family_checks::pi;
-  const double sd_given_e = f.rebound_angle.sigma * std::sqrt(1.0 - rho * rho);
-  double rising = 0.0, all = 0.0;
+/// E[v_z] of the ejecta that rise (v_z >= min_vz) and the share that does, by a midpoint rule on a
+/// fine grid of (ln speed, angle) with the families' own densities: independent of rise_cut.hpp.
+std::pair<double, double> brute_force_rising_ejecta(const splash::EventFamilies& f, double rho) {
+  constexpr int n = 3000;
+  const double pi = family_checks::pi, mu = f.ejection_speed.mu, sigma = f.ejection_speed.sigma;
+  const double sd_given_speed = f.ejection_angle.sigma * std::sqrt(1.0 - rho * rho);
+  double rising = 0.0, vz = 0.0, all = 0.0;
   for (int i = 0; i < n; ++i) {
-    const double e = (i + 0.5) / n;
-    const double z = (e - f.e.mu) / f.e.sigma;
-    const double centre = f.rebound_angle.mu + rho * f.rebound_angle.sigma * z;
-    const splash::TruncatedNormal angle{centre, sd_given_e, 0.0, pi};
-    const double pe = splash::pdf(f.e, e);
-    all += pe;
-    if (e * fr <= f.min_vz) continue;
-    const double a = std::asin(f.min_vz / (e * fr));
-    rising += pe * (splash::cdf(angle, pi - a) - splash::cdf(angle, a));
+    const double z = -8.0 + 16.0 * (i + 0.5) / n, speed = std::exp(mu + sigma * z), pz = std::exp(-0.5 * z * z);
+    const splash::TruncatedNormal angle{f.ejection_angle.mu + rho * f.ejection_angle.sigma * z, sd_given_speed, 0.0, pi};
+    all += pz;
+    for (int j = 0; j < n; ++j) {
+      const double a = pi * (j + 0.5) / n, v = speed * std::sin(a);
+      if (v < f.min_ejecta_vz) continue;
+      const double w = pz * splash::pdf(angle, a) * (pi / n);
+      rising += w;
+      vz += w * v;
+    }
   }
-  return rising / all;
+  return {vz / rising, rising / all};
 }
 
-TEST(Event, TheRiseCutKeepsTheBouncesThatRiseAndTheCountsMean) {
-  // With rise = 1 d a rebound needs e Fr sin(angle) >= sqrt(2): the rebound probability is the
-  // bounce's times the share of (e, angle) that rises, which an independent integration of the
-  // families gives to 1e-4 (the grid's error); the count's mean stays Eq. 10's (a caught bounce
-  // leaves the bed the energy a rebound does); below Fr = sqrt(2) nothing rebounds.
+TEST(Event, TheRiseCutDrawsEjectaThatRiseAndKeepsTheCountsMean) {
+  // With ejecta_rise = 1 d an ejectum needs v_z >= sqrt(2): the moments' E[v_z] of the ejecta is that
+  // of the families cut there, which an independent integration gives to 1e-4 (the grid's error);
+  // the count keeps Eq. 10's mean (grains that rise are what it counts); check_impact asserts the cut
+  // on every sampled ejectum.
   const splash::Model model = rising_test_model().with_range_policy(splash::RangePolicy::extrapolate);
   const splash::Bed bed = model.bed(0.0, 0.0);
-  const double rho = model.event_laws()->e_angle_correlation;
-  for (const auto& [fr, theta] : {std::pair{6.0, 10.0 * deg}, std::pair{10.0, 40.0 * deg}, std::pair{40.0, 12.0 * deg}}) {
+  const double rho = model.event_laws()->speed_angle_correlation;
+  for (const auto& [fr, theta] : {std::pair{15.0, 10.0 * deg}, std::pair{40.0, 12.0 * deg}, std::pair{80.0, 60.0 * deg}}) {
     SCOPED_TRACE("Fr = " + std::to_string(fr));
     const splash::EventFamilies f = bed.families(fr, theta);
-    EXPECT_DOUBLE_EQ(f.min_vz, std::sqrt(2.0));
-    const double share = brute_force_rising_share(f, fr, rho);
-    EXPECT_LT(share, 0.999);  // the cut removes something at each of these impacts
-    EXPECT_NEAR(f.rebound_probability / f.bounce_probability, share, 1e-4);
+    EXPECT_DOUBLE_EQ(f.min_ejecta_vz, std::sqrt(2.0));
+    const auto [vz, share] = brute_force_rising_ejecta(f, rho);
+    EXPECT_LT(share, 0.99);  // the cut removes something at each of these impacts
     const splash::EventMoments m = bed.moments(fr, theta);
-    EXPECT_NEAR(m.rebound_probability, f.rebound_probability, 1e-14);
+    EXPECT_NEAR(m.ejection_vz.mean / vz, 1.0, 1e-4);
+    EXPECT_GT(m.ejection_vz.mean, std::sqrt(2.0));
     EXPECT_NEAR(m.ejecta_count.mean, bed.ejecta(fr, theta).n_ej, 1e-12);
-    EXPECT_GT(m.rebound_vz.mean, std::sqrt(2.0));
-    if (m.ejecta_count.mean > 0.0) EXPECT_GT(m.ejection_vz.mean, std::sqrt(2.0));  // above the threshold
   }
-  splash::Generator g(3);
-  for (int i = 0; i < 1000; ++i) EXPECT_FALSE(bed.sample(1.4, 60.0 * deg, g).rebound);
-  EXPECT_EQ(bed.families(1.4, 60.0 * deg).rebound_probability, 0.0);
+  // Without the cut (the same model otherwise) the mean v_z is lower: the cut is what moved it.
+  EXPECT_LT(test_event_model().bed(0.0, 0.0).moments(40.0, 12.0 * deg).ejection_vz.mean,
+            bed.moments(40.0, 12.0 * deg).ejection_vz.mean);
 }
 
 TEST(Event, TheEnergyBoundHoldsWhereItBinds) {
@@ -482,7 +476,7 @@ TEST(Event, ModelFilesWithBrokenDistributionsAreRefused) {
       {"speed_angle_correlation = -0.4", "speed_angle_correlation = 1.0", "in (-1, 1)"},
       {"count_shape = 6.0\n", "", "count_shape"},
       {"e_cv = 0.3", "e_cv = 0.3\nspread = 1", "unknown key"},
-      {"[distributions.rebound]", "[distributions]\nrise = -1.0\n[distributions.rebound]", "rise"},
+      {"speed_angle_correlation = -0.4", "speed_angle_correlation = -0.4\nrise = -1.0", "rise"},
   };
   for (const Case& c : cases) {
     std::string text = test_model;
