@@ -76,6 +76,9 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   const double rho = laws.speed_angle_correlation;
   const double angle_sd_given_speed = c.ejection_angle_sd * std::sqrt(1.0 - rho * rho);
   const double min_vz = model.min_ejecta_vz;
+  // The standardised ln speed at which an ejectum reaches min_vz: below it nothing rises, and the draw
+  // is refused before its exp and its angle (-infinity without a cut).
+  const double z_cut = (model.ln_min_ejecta_vz - c.ln_speed) / laws.ln_speed_sd;
   bool limited = false;
   for (double k = 0.0; k < n; k += 1.0) {
     double speed = 0.0;
@@ -83,12 +86,12 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
     bool drawn = false;
     for (int attempt = 0; attempt < ejectum_draws && !drawn; ++attempt) {
       const double z = detail::standard_normal(g);
+      if (z <= z_cut) continue;  // too slow to rise at any angle
       speed = std::exp(c.ln_speed + laws.ln_speed_sd * z);
       if (speed * speed > energy) {
         limited = true;
         continue;
       }
-      if (min_vz > 0.0 && speed <= min_vz) continue;  // too slow to rise at any angle
       const double angle = detail::truncated_normal(c.ejection_angle + rho * c.ejection_angle_sd * z,
                                                     angle_sd_given_speed, 0.0, detail::pi_hi, g);
       direction = detail::sincos_half_turn(angle);

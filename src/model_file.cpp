@@ -275,6 +275,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   if (data.distributions) {
     data.e_floor = normal_end(-1.0 / data.distributions->e_cv);
     data.min_ejecta_vz = std::sqrt(2.0 * data.distributions->ejecta_rise);
+    data.ln_min_ejecta_vz = std::log(data.min_ejecta_vz);
   }
   data.range = read_range(root);
   // The mean restitution may not exceed 1 anywhere in the calibrated range; e(theta) = A - B sin(theta)

@@ -8,6 +8,7 @@
 #include "kernels.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,7 @@ struct ModelData {
   /// its terms are the model's constants, computed once here instead of at every event.
   NormalEnd e_floor;
   double min_ejecta_vz = 0.0;  ///< sqrt(2 ejecta_rise) of the distributions (EventLaws), sqrt(g d)
+  double ln_min_ejecta_vz = -HUGE_VAL;  ///< its logarithm (-infinity without a cut)
   std::vector<std::pair<std::string, double>> uncertainties;  ///< key path -> standard error
 };
 
