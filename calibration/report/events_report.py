@@ -87,8 +87,9 @@ def rise_cut_table(dem, sample):
     of rebounds and of ejecta too slow to rise 1 d, in the DEM and in the model's sample."""
     lines = ["", "## Grains that cannot rise 1 d", "",
              "The DEM counts a rebound or an ejectum once the grain rises 1 d, and records its velocity as it "
-             "leaves contact; the model's rise cut (docs/distributions.md) draws only velocities that can rise "
-             "1 d (v_z >= sqrt(2 g d)) for the families whose records obey it (the model file says which). "
+             "leaves contact; the model's rise cut (docs/distributions.md) draws only ejecta that can rise 1 d "
+             "(v_z >= sqrt(2 g d)), where the DEM's ejecta obey it (`rise` in the model file's "
+             "[distributions.ejecta]); rebounds have none. "
              "Rebound probability, and the share of rebounds and of ejecta whose recorded or sampled v_z "
              "could not lift them 1 d (DEM / model):", "",
              "| theta (deg) | Fr | rebound probability | slow rebounds | slow ejecta |", "|---|---|---|---|---|"]
