@@ -17,9 +17,17 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from results_io import load_impacts, mean_se  # noqa: E402  (beside this script)
+from model_laws import PAPER_LAW  # noqa: E402  (beside this script)
+from results_io import load_impacts, mean_se  # noqa: E402
 
+# The paper's constants as it prints them, for the table that sets the fit beside them; the figures'
+# paper curves are the library's ralaiarisoa2022 (PAPER_LAW).
 PAPER = {"A": 0.87, "B": 0.72, "A_z": 0.30, "B_z": 0.15, "Fr_c": 12.0, "alpha": 0.61}
+
+
+def paper_rebound(sin_theta, which):
+    """The paper's Eq. 8 (which = 0: e) or Eq. 9 (1: e_z) at sin(theta), evaluated by the library."""
+    return PAPER_LAW.model.rebound(np.arcsin(np.clip(sin_theta, 0.0, 1.0)))[which]
 
 
 def restitution_figure(impacts, fit, key, law, paper_law, ylabel, path):
@@ -68,11 +76,11 @@ def ejecta_figure(impacts, fit, path):
         ax.errorbar(fr, m, yerr=se, fmt="o", ms=4, capsize=2, color=color, label=f"{th:g} deg")
         ax.plot(fr_line, slopes[th]["value"] * np.maximum(0, fr_line - fr_c), "-", color=color, lw=1)
         e = A - B * math.sin(math.radians(th))
-        e_paper = PAPER["A"] - PAPER["B"] * math.sin(math.radians(th))
-        ax.plot(fr_line, PAPER["alpha"] * (1 - e_paper**2) * np.maximum(0, fr_line - PAPER["Fr_c"]), ":", color=color, lw=1)
+        ax.plot(fr_line, PAPER_LAW.n_ej(fr_line, th), ":", color=color, lw=1)
         inset.errorbar(fr, m / (1 - e**2), yerr=se / (1 - e**2), fmt="o", ms=2, color=color)
     inset.plot(fr_line, alpha * np.maximum(0, fr_line - fr_c), "k-", lw=1)
-    inset.plot(fr_line, PAPER["alpha"] * np.maximum(0, fr_line - PAPER["Fr_c"]), "k:", lw=1)
+    e_paper = PAPER_LAW.rebound(90.0)[0]  # any angle: N_ej / (1 - e^2) does not depend on it
+    inset.plot(fr_line, PAPER_LAW.n_ej(fr_line, 90.0) / (1 - e_paper**2), "k:", lw=1)
     inset.set_xlabel("Fr", fontsize=7)
     inset.set_ylabel(r"$N_{ej}/(1-\bar e^2)$", fontsize=7)
     inset.tick_params(labelsize=6)
@@ -113,10 +121,10 @@ def report(impacts, fit, out):
         "|---|---|---|---|---|",
     ]
     for s in fit["slopes"]:
-        e_paper = PAPER["A"] - PAPER["B"] * math.sin(math.radians(s["theta_deg"]))
         n0 = s["n0"]
+        paper_n0 = PAPER_LAW.n0(0.0, 0.0, s["theta_deg"])
         lines.append(f"| {s['theta_deg']:g} | {n0['value']:.3f} | {n0['se_fit']:.3f} | {n0['se_bootstrap']:.3f} | "
-                     f"{PAPER['alpha'] * (1 - e_paper ** 2):.3f} |")
+                     f"{paper_n0:.3f} |")
     packings = fit.get("packings", [])
     if packings:
         keys = ("A", "B", "A_z", "B_z", "Fr_c", "alpha")
@@ -153,9 +161,9 @@ def main():
         fit = json.load(f)
     os.makedirs(a.out, exist_ok=True)
     A, B, Az, Bz = (fit[k]["value"] for k in ("A", "B", "A_z", "B_z"))
-    restitution_figure(impacts, fit, "e", lambda s: A - B * s, lambda s: PAPER["A"] - PAPER["B"] * s,
+    restitution_figure(impacts, fit, "e", lambda s: A - B * s, lambda s: paper_rebound(s, 0),
                        r"$\bar e$", os.path.join(a.out, "fig2a_restitution.png"))
-    restitution_figure(impacts, fit, "e_z", lambda s: Az / s - Bz, lambda s: PAPER["A_z"] / s - PAPER["B_z"],
+    restitution_figure(impacts, fit, "e_z", lambda s: Az / s - Bz, lambda s: paper_rebound(s, 1),
                        r"$\bar e_z$", os.path.join(a.out, "fig2b_vertical_restitution.png"))
     ejecta_figure(impacts, fit, os.path.join(a.out, "fig3_ejecta.png"))
     report(impacts, fit, a.out)
