@@ -14,9 +14,11 @@
 namespace splash {
 namespace {
 
-/// How many times an ejectum is drawn in all when its speed would exceed the energy left or it would
-/// not rise (EventLaws::ejecta_rise).
-constexpr int ejectum_draws = 16;
+/// How many times an ejectum is drawn when its speed would exceed the energy left, and in all when it
+/// would also not rise (EventLaws::ejecta_rise): for the shipped models about half the draws rise, so
+/// 64 miss together with odds below 1e-17.
+constexpr int energy_redraws = 16;
+constexpr int ejectum_draws = 64;
 
 struct EventSink {
   SplashEvent& event;
@@ -84,12 +86,14 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
     double speed = 0.0;
     detail::SinCos direction{};
     bool drawn = false;
-    for (int attempt = 0; attempt < ejectum_draws && !drawn; ++attempt) {
+    int energy_misses = 0;
+    for (int attempt = 0; attempt < ejectum_draws && energy_misses < energy_redraws && !drawn; ++attempt) {
       const double z = detail::standard_normal(g);
       if (z <= z_cut) continue;  // too slow to rise at any angle
       speed = std::exp(c.ln_speed + laws.ln_speed_sd * z);
       if (speed * speed > energy) {
         limited = true;
+        ++energy_misses;
         continue;
       }
       const double angle = detail::truncated_normal(c.ejection_angle + rho * c.ejection_angle_sd * z,
@@ -97,7 +101,10 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
       direction = detail::sincos_half_turn(angle);
       drawn = !(min_vz > 0.0 && speed * direction.sin < min_vz);
     }
-    if (!drawn) break;  // the energy left cannot launch another grain that rises
+    if (!drawn) {  // the energy left cannot launch another grain that rises
+      limited = true;
+      break;
+    }
     sink.ejectum(speed * direction.cos, speed * direction.sin);
     energy -= speed * speed;
   }

@@ -21,8 +21,8 @@
 //
 // Energy bound: an event never carries more kinetic energy than the impact brought,
 // e^2 Fr^2 + sum of ejecta |v|^2 <= Fr^2. The rebound draws first; an ejectum whose speed would
-// exceed the energy left, or that would not rise (the rise cut), is drawn again
-// (up to 16 times in all), and if none fits the event ejects no more grains.
+// exceed the energy left is drawn again (up to 16 times; one that would not rise, by the rise cut, up
+// to 64 draws in all), and if none fits the event ejects no more grains.
 // Where the bound binds the ejecta count falls below its law; docs/distributions.md gives how often.
 #ifndef SPLASH_EVENT_HPP
 #define SPLASH_EVENT_HPP
@@ -89,7 +89,8 @@ struct SplashEvent {
   double e = 0.0;                ///< |v_out| / |v_in| of the rebound, 0 without one
   Velocity rebound_velocity;     ///< zero without a rebound
   std::vector<Velocity> ejecta;  ///< one velocity per ejected grain
-  /// The energy bound changed this event: an ejectum was drawn again, or the ejecta stopped short.
+  /// The energy bound changed this event: an ejectum was drawn again, or the ejecta stopped short
+  /// (which the rise cut alone does with odds below 1e-17 an ejectum for the shipped models).
   bool energy_limited = false;
 };
 
