@@ -75,7 +75,7 @@ AngleRaw angle_in_window(double mu, double sd, detail::RiseWindow window, double
   return r;
 }
 
-/// Raw moments of a rise-cut pair (rise_cut.hpp: speed scale x(z), an angle correlated with z) over
+/// Raw moments of a rise-cut pair (rise_cut.hpp: a magnitude x(z), an angle correlated with z) over
 /// the draws that rise: of x, the angle, x cos(angle) and x sin(angle).
 struct PairRaw {
   Raw x, x_cos, x_sin;
@@ -90,7 +90,7 @@ PairRaw rising_pair_raw(const detail::RisingPair& p, X&& x_of) {
   detail::for_each_z_node(p.z_lo, p.z_hi, p.z_cut, [&](double z, double w) {
     const double x = x_of(z);
     double share = 0.0;
-    const AngleRaw a = angle_in_window(p.angle_centre_given(z), sd, detail::rise_window(p.scale * x, p.min_vz), share);
+    const AngleRaw a = angle_in_window(p.angle_centre_given(z), sd, detail::rise_window(x, p.min_vz), share);
     const double density = w * share;
     if (!(density > 0.0)) return;
     mass += density;
@@ -133,7 +133,7 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   r.probability = c.rebound_probability;
   r.e = {c.e.m1, c.e.m2};
   if (c.e_sd > 0.0) {
-    const detail::RisingPair pair{-c.e_mean / c.e_sd, (1.0 - c.e_mean) / c.e_sd, -HUGE_VAL, fr, c.rebound_angle,
+    const detail::RisingPair pair{-c.e_mean / c.e_sd, (1.0 - c.e_mean) / c.e_sd, -HUGE_VAL, c.rebound_angle,
                                   c.rebound_angle_sd, laws.e_angle_correlation, 0.0};
     const PairRaw reb = rising_pair_raw(pair, [&](double z) { return c.e_mean + c.e_sd * z; });
     r.rebound_angle = reb.angle;

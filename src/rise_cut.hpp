@@ -1,10 +1,10 @@
 // The rise cut of the ejecta's velocities (EventLaws::ejecta_rise): an ejectum counts only when its
 // vertical speed can lift it `rise` grain diameters, v_z = v sin(angle) >= sqrt(2 rise) in units of
-// sqrt(g d). A velocity of the splash event is a pair of a speed v(z), increasing in a standard normal
-// z (an ejectum's exp(mu + sigma z); a rebound's e Fr, e = mean + sd z, which has no cut), and an
-// angle whose normal, given z, has centre mu_a + rho sd_a z and sd sd_a sqrt(1 - rho^2), truncated to
-// (0, pi) (event.hpp). What the cut keeps of such a pair is an integral over z of the angle's mass in
-// the window where it rises.
+// sqrt(g d). A velocity of the splash event is a pair of a magnitude x(z), increasing in a standard
+// normal z (an ejectum's speed exp(mu + sigma z); a rebound's e = mean + sd z, which has no cut), and
+// an angle whose normal, given z, has centre mu_a + rho sd_a z and sd sd_a sqrt(1 - rho^2), truncated
+// to (0, pi) (event.hpp). What the cut keeps of such a pair is an integral over z of the angle's mass
+// in the window where it rises.
 //
 // Shared by the moments (moments.cpp) and the fit of the families to the DEM (calibration/fit/
 // event_fit.cpp), so that the fitted likelihood and the moments integrate the same cut the same way.
@@ -82,11 +82,10 @@ void for_each_z_node(double z_lo, double z_hi, double z_cut, F&& f) {
   });
 }
 
-/// A (speed, angle) pair of the kind above: speed = scale x(z) for z in [z_lo, z_hi]; z_cut where the
-/// speed equals min_vz (below it nothing rises).
+/// A (magnitude, angle) pair of the kind above for z in [z_lo, z_hi]; z_cut where the magnitude, a
+/// speed when there is a cut, equals min_vz (below it nothing rises).
 struct RisingPair {
   double z_lo, z_hi, z_cut;
-  double scale;
   double angle_centre, angle_sd, rho;
   double min_vz;
   double angle_centre_given(double z) const { return angle_centre + rho * angle_sd * z; }
@@ -97,18 +96,18 @@ struct RisingPair {
 inline RisingPair ejectum_pair(double ln_speed, double ln_speed_sd, double angle, double angle_sd, double rho,
                                double min_vz) {
   const double z_cut = min_vz > 0.0 ? (std::log(min_vz) - ln_speed) / ln_speed_sd : -HUGE_VAL;
-  return {-HUGE_VAL, HUGE_VAL, z_cut, 1.0, angle, angle_sd, rho, min_vz};
+  return {-HUGE_VAL, HUGE_VAL, z_cut, angle, angle_sd, rho, min_vz};
 }
 
-/// The fraction of the pair's draws that rise, and the integral of its density over z from z_lo to
-/// `upto` (for the probability transform of x given that it rose: rising_integral(upto) over
-/// rising_integral(z_hi)), both in the unnormalised weights of for_each_z_node.
+/// The integral of the density of the pair's draws that rise over z from z_lo to `upto`, in the
+/// unnormalised weights of for_each_z_node (the probability transform of x given that it rose is
+/// rising_integral(upto) over rising_integral(z_hi)); rising_fraction, the share of draws that rise.
 template <typename X>
 double rising_integral(const RisingPair& p, X&& x_of, double upto) {
   const double sd = p.angle_sd_given_z();
   double sum = 0.0;
   for_each_z_node(p.z_lo, std::fmin(p.z_hi, upto), p.z_cut, [&](double z, double w) {
-    sum += w * window_share(p.angle_centre_given(z), sd, rise_window(p.scale * x_of(z), p.min_vz));
+    sum += w * window_share(p.angle_centre_given(z), sd, rise_window(x_of(z), p.min_vz));
   });
   return sum;
 }
