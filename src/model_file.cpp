@@ -129,8 +129,6 @@ const std::initializer_list<std::string_view> rebound_distribution_keys = {"prob
 const std::initializer_list<std::string_view> ejecta_distribution_keys = {
     "count", "count_shape", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation", "rise"};
 
-
-
 std::optional<EventLaws> read_distributions(ModelReader& root) {
   const toml::table* table = root.subtable("distributions", false);
   if (!table) return std::nullopt;

@@ -1,7 +1,7 @@
 // Moments of the splash event (Bed::moments): closed forms where the families have them (the count,
 // the log-normal speed, e's truncated normal), Gauss-Legendre quadrature (Boost.Math's nodes) where they
-// do not (the truncated angles, the speed-angle correlation, the rise cut of rebounds and ejecta,
-// rise_cut.hpp, an average over impact speeds).
+// do not (the truncated angles, the speed-angle correlation, the ejecta's rise cut, rise_cut.hpp, an
+// average over impact speeds).
 //
 // Each impact's moments are first gathered as raw moments E[X], E[X^2] with the weight that averages
 // them over impacts: the rebound probability for rebound quantities, the mean ejecta count for
@@ -141,7 +141,7 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
     r.rebound_vz = reb.x_sin;
   } else {  // e fixed: the angle is its own truncated normal
     double share = 0.0;
-    r.rebound_angle = angle_in_window(c.rebound_angle, c.rebound_angle_sd, detail::rise_window(c.e_mean * fr, 0.0), share);
+    r.rebound_angle = angle_in_window(c.rebound_angle, c.rebound_angle_sd, detail::RiseWindow{0.0, detail::pi_hi}, share);
     r.rebound_vx = {c.e_mean * r.rebound_angle.cos.m1, r.e.m2 * r.rebound_angle.cos.m2};
     r.rebound_vz = {c.e_mean * r.rebound_angle.sin.m1, r.e.m2 * r.rebound_angle.sin.m2};
   }

@@ -55,9 +55,11 @@ inline RiseWindow rise_window(double speed, double min_vz) {
   return {a, pi_hi - a};
 }
 
-/// The share of an angle's normal(centre, sd) truncated to (0, pi) that lies in the window.
+/// The share of an angle's normal(centre, sd) truncated to (0, pi) that lies in the window (1 for the
+/// whole of it, however far the normal's centre lies outside).
 inline double window_share(double centre, double sd, RiseWindow w) {
   if (w.empty()) return 0.0;
+  if (w.lo <= 0.0 && w.hi >= pi_hi) return 1.0;
   const double all = normal_mass(-centre / sd, (pi_hi - centre) / sd);
   return all > 0.0 ? normal_mass((w.lo - centre) / sd, (w.hi - centre) / sd) / all : 0.0;
 }
