@@ -115,7 +115,7 @@ void add_sample_command(CLI::App& app) {
   sample->footer(
       "Velocities are in units of sqrt(g d), x along the impact's horizontal motion, z up; angles in degrees\n"
       "from the horizontal (above 90: thrown backwards). N events per combination of the impact flags.\n"
-      "The same --seed gives the same events on every machine.\n"
+      "The same --seed gives the same events wherever libm gives the same values (checked on glibc).\n"
       "Example: splash sample -n 1000 --seed 7 --fr 40 --theta 12 --ejecta ejecta.csv > events.csv");
   add_impact_options(*sample, options->impact);
   sample->add_option("-n,--events", options->events, "Events per impact")->capture_default_str();
