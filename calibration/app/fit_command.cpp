@@ -271,7 +271,7 @@ std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::Impac
       for (const auto& [name, n] : *wins) std::printf(" %s %d", name.c_str(), n);
       std::printf("\n");
     }
-    std::printf("  rise cut %.3g d: %zu of %zu ejecta launched too slowly to rise (cut %s)\n", rise, f.ejecta_outside_rise,
+    std::printf("  rise cut %.3g d: %zu of %zu ejecta recorded too slow to rise (cut %s)\n", rise, f.ejecta_outside_rise,
                 f.ejecta, l.ejecta_rise > 0.0 ? "applied" : "not applied: over 10 %");
     for (const auto& g : f.goodness) {
       std::printf("  KS %-15s %.4f over %zu (5 %% critical %.4f)\n", g.quantity.c_str(), g.ks_distance, g.n, g.ks_critical);

@@ -14,9 +14,9 @@
 //                         ejectum's standardised ln(speed): the speed-angle correlation.
 // The rise cut (EventLaws::ejecta_rise): the campaigns count an ejectum once its centre rose `rise` d;
 // the cut draws what a launch with v_z >= sqrt(2 rise) gives. It is applied where at most 10 % of the
-// DEM's ejecta were launched slower (they rose while pushed in contact, or left contact above the
-// surface; those are left out of the velocity fits); where more were (the wet beds' ejecta, lifted in
-// bonded clusters) a launch cut would remove what the DEM counts, and there is none. With the cut,
+// DEM's ejecta were recorded slower (those are left out of the velocity fits); where more were (the wet
+// beds': a grain still held by a liquid bridge when it crosses `rise` is recorded there, slowed by its
+// rise, not at its launch) a launch cut would remove what the DEM counts, and there is none. With the cut,
 // (ln speed, ejection angle) are fitted jointly to the ejecta that rose, their likelihood divided by
 // the share of the impact's ejecta that rises.
 // Goodness of fit: the Kolmogorov-Smirnov distance of the probability transforms F(x_i | impact_i)
@@ -64,7 +64,7 @@ struct EventFit {
   std::map<std::string, int> speed_family_best, count_family_best;
   std::vector<GoodnessOfFit> goodness;
   std::size_t impacts = 0, rebounds = 0, ejecta = 0;
-  /// Ejecta the DEM counted whose launch velocity cannot rise `rise` d (left out of the velocity fits
+  /// Ejecta the DEM counted whose recorded velocity cannot rise `rise` d (left out of the velocity fits
   /// where the cut applies).
   std::size_t ejecta_outside_rise = 0;
 };

@@ -82,7 +82,7 @@ std::string distributions_toml(const EventFit& f) {
     << "# Best family by AIC at each point's own records: ejection speeds " << tally(f.speed_family_best)
     << "; counts " << tally(f.count_family_best) << "\n"
     << "# Rise cut of the ejecta (the campaigns count a grain once it rose 1 d; applied where at most 10 % of the "
-    << "ejecta were launched slower):\n#   " << f.ejecta_outside_rise << " of " << f.ejecta << " launched slower\n"
+    << "ejecta were recorded slower):\n#   " << f.ejecta_outside_rise << " of " << f.ejecta << " recorded slower\n"
     << "[distributions.rebound]\n"
     << "probability_logit = " << coefficients(l.rebound_logit, f.cohesion_fitted) << "\ne_cv = " << num(l.e_cv) << "\nangle_deg = "
     << coefficients(l.rebound_angle_deg, f.cohesion_fitted) << "\nangle_sd_deg = " << num(l.rebound_angle_sd_deg)

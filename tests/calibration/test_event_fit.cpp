@@ -174,8 +174,9 @@ TEST(EventFit, RecoversTheFamiliesUnderTheRiseCut) {
 }
 
 TEST(EventFit, TheRiseCutIsLeftOffAFamilyWhoseRecordsDoNotObeyIt) {
-  // Where more than 10 % of the counted ejecta were launched too slowly to rise (wet beds lift bonded
-  // clusters), a launch cut would remove what the DEM counts: the ejecta get none.
+  // Where more than 10 % of the counted ejecta were recorded too slow to rise (on wet beds, grains still
+  // held by a bridge as they cross 1 d are recorded there), a launch cut would remove what the DEM
+  // counts: the ejecta get none.
   const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\"", 1.0), "truth.toml");
   auto records = draw_impacts(model, 8, 9);
   std::size_t slowed = 0, ejecta = 0;
