@@ -15,8 +15,9 @@ namespace splash {
 namespace {
 
 /// How many times an ejectum is drawn when its speed would exceed the energy left, and in all when it
-/// would also not rise (EventLaws::ejecta_rise): for the shipped models about half the draws rise, so
-/// 64 miss together with odds below 1e-17.
+/// would also not rise (EventLaws::ejecta_rise): wherever dem2d-dry ejects, at least 35 % of its draws
+/// rise (near its threshold at 10 deg; 47 % at the benchmark's impact), so 64 miss together with odds
+/// of 1.1e-12 at worst (Event.TheRiseCutsRedrawsRarelyRunOut holds every shipped model below 1e-11).
 constexpr int energy_redraws = 16;
 constexpr int ejectum_draws = 64;
 

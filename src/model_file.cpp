@@ -126,8 +126,11 @@ LinearPredictor read_predictor(ModelReader& reader, std::string_view key) {
 
 const std::initializer_list<std::string_view> rebound_distribution_keys = {"probability_logit", "e_cv", "angle_deg",
                                                                            "angle_sd_deg", "e_angle_correlation"};
+/// The keys of [distributions.ejecta], with a negative binomial count and with a Poisson one (no shape).
 const std::initializer_list<std::string_view> ejecta_distribution_keys = {
     "count", "count_shape", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation", "rise"};
+const std::initializer_list<std::string_view> poisson_ejecta_distribution_keys = {
+    "count", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation", "rise"};
 
 std::optional<EventLaws> read_distributions(ModelReader& root) {
   const toml::table* table = root.subtable("distributions", false);
@@ -164,10 +167,7 @@ std::optional<EventLaws> read_distributions(ModelReader& root) {
       laws.ejecta_rise = ejecta.number("rise", [](double x) { return x >= 0.0 && std::isfinite(x); },
                                        "finite and >= 0 (grain diameters)");
     }
-    ejecta.reject_unknown(laws.count == CountFamily::poisson
-                              ? std::initializer_list<std::string_view>{"count", "ln_speed", "ln_speed_sd", "angle_deg",
-                                                                        "angle_sd_deg", "speed_angle_correlation", "rise"}
-                              : ejecta_distribution_keys);
+    ejecta.reject_unknown(laws.count == CountFamily::poisson ? poisson_ejecta_distribution_keys : ejecta_distribution_keys);
   }
   reader.reject_unknown({"rebound", "ejecta"});
   return laws;

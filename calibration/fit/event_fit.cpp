@@ -20,8 +20,7 @@ namespace fit {
 namespace {
 
 constexpr double inv_sqrt2 = 0.70710678118654752440;
-constexpr double radians_per_degree = 0.017453292519943295769;
-/// The largest share of the ejecta launched below the rise cut for the cut to apply to them.
+/// The largest share of the ejecta recorded below the rise cut for the cut to apply to them.
 constexpr double rise_cut_tolerance = 0.1;
 using splash::detail::normal_mass;
 
@@ -283,7 +282,7 @@ void set_goodness(EventFit& out, GoodnessOfFit g) {
 /// The truncated normal's cdf on the angles (degrees) that rise at speed v.
 double rising_angle_cdf(double angle, double mu, double sigma, double speed, double min_vz) {
   const splash::detail::RiseWindow w = splash::detail::rise_window(speed, min_vz);
-  return truncated_cdf(angle, mu, sigma, w.lo / radians_per_degree, w.hi / radians_per_degree);
+  return truncated_cdf(angle, mu, sigma, splash::degrees(w.lo), splash::degrees(w.hi));
 }
 
 /// The ejecta that rose by the cut: their impact point, ln(speed) and angle (degrees).
@@ -308,16 +307,19 @@ void fit_rising_ejecta(const std::vector<campaign::ImpactRecord>& records, const
     }
   }
   const Eigen::Index k = regressors.size();
-  // p = [speed predictor (k), ln sigma, angle predictor (k), gamma, ln tau].
-  auto pair_at = [&](const Eigen::VectorXd& p, std::size_t j) {
-    const double gamma = p[2 * k + 1], tau = std::exp(p[2 * k + 2]), sd = std::hypot(gamma, tau);
-    return splash::detail::ejectum_pair(points.x[j].dot(p.head(k)), std::exp(p[k]),
-                                        points.x[j].dot(p.segment(k + 1, k)) * radians_per_degree,
-                                        sd * radians_per_degree, gamma / sd, min_vz);
+  // p = [speed predictor (k), ln sigma, angle predictor (k), gamma, ln tau]. At point j: the centre of
+  // ln speed, its x(z), and the pair the cut's integrals take (angles in radians).
+  struct PointLaw {
+    double mu, sigma, angle_centre, gamma, tau;
+    double speed(double z) const { return std::exp(mu + sigma * z); }
+    splash::detail::RisingPair pair(double min_vz) const {
+      const double sd = std::hypot(gamma, tau);
+      return splash::detail::ejectum_pair(mu, sigma, splash::radians(angle_centre), splash::radians(sd), gamma / sd, min_vz);
+    }
   };
-  auto x_of_at = [&](const Eigen::VectorXd& p, std::size_t j) {
-    const double mu = points.x[j].dot(p.head(k)), sigma = std::exp(p[k]);
-    return [mu, sigma](double z) { return std::exp(mu + sigma * z); };
+  auto law_at = [&](const Eigen::VectorXd& p, std::size_t j) {
+    return PointLaw{points.x[j].dot(p.head(k)), std::exp(p[k]), points.x[j].dot(p.segment(k + 1, k)), p[2 * k + 1],
+                    std::exp(p[2 * k + 2])};
   };
   const splash::EventLaws& l = out.laws;
   Eigen::VectorXd start(2 * k + 3), step(2 * k + 3);
@@ -329,22 +331,21 @@ void fit_rising_ejecta(const std::vector<campaign::ImpactRecord>& records, const
   step[k] = step[2 * k + 2] = 0.02;
   const LikelihoodFit f = maximise_likelihood(
       [&](const Eigen::VectorXd& p) {
-        const double sigma = std::exp(p[k]), gamma = p[2 * k + 1], tau = std::exp(p[2 * k + 2]);
-        const std::size_t n_points = points.x.size();
-        std::vector<double> log_share(n_points), mu(n_points), centre(n_points);
-        for (std::size_t j = 0; j < n_points; ++j) {
-          const double m = splash::detail::rising_fraction(pair_at(p, j), x_of_at(p, j));
+        std::vector<PointLaw> law(points.x.size());
+        std::vector<double> log_share(points.x.size());
+        for (std::size_t j = 0; j < law.size(); ++j) {
+          law[j] = law_at(p, j);
+          const double m = splash::detail::rising_fraction(law[j].pair(min_vz), [&](double z) { return law[j].speed(z); });
           if (!(m > 0.0)) return HUGE_VAL;
           log_share[j] = std::log(m);
-          mu[j] = points.x[j].dot(p.head(k));
-          centre[j] = points.x[j].dot(p.segment(k + 1, k));
         }
         double nll = 0.0;
         for (std::size_t i = 0; i < sample.value.size(); ++i) {
-          const std::size_t j = sample.point[i];
-          const double z = (sample.value[i] - mu[j]) / sigma;
-          nll += 0.5 * z * z + std::log(sigma) -
-                 log_truncated_pdf(sample.angle[i], centre[j] + gamma * z, tau, 0.0, 180.0) + log_share[j];
+          const PointLaw& l = law[sample.point[i]];
+          const double z = (sample.value[i] - l.mu) / l.sigma;
+          nll += 0.5 * z * z + std::log(l.sigma) -
+                 log_truncated_pdf(sample.angle[i], l.angle_centre + l.gamma * z, l.tau, 0.0, 180.0) +
+                 log_share[sample.point[i]];
         }
         return nll;
       },
@@ -357,17 +358,18 @@ void fit_rising_ejecta(const std::vector<campaign::ImpactRecord>& records, const
   store_ejection_angle(a, out);
   // Probability transforms given that the ejectum rose: ln speed's by the cut's integral up to it
   // (the whole integral once a point), the angle's on the angles that rise at that speed.
-  std::vector<double> u_speed, u_angle, total(points.x.size());
-  for (std::size_t j = 0; j < points.x.size(); ++j) {
-    total[j] = splash::detail::rising_integral(pair_at(f.value, j), x_of_at(f.value, j), HUGE_VAL);
+  std::vector<PointLaw> law(points.x.size());
+  std::vector<double> total(points.x.size()), u_speed, u_angle;
+  for (std::size_t j = 0; j < law.size(); ++j) {
+    law[j] = law_at(f.value, j);
+    total[j] = splash::detail::rising_integral(law[j].pair(min_vz), [&](double z) { return law[j].speed(z); }, HUGE_VAL);
   }
-  const double sigma = out.laws.ln_speed_sd, gamma = f.value[2 * k + 1], tau = std::exp(f.value[2 * k + 2]);
   for (std::size_t i = 0; i < sample.value.size(); ++i) {
     const std::size_t j = sample.point[i];
-    const double z = (sample.value[i] - points.x[j].dot(f.value.head(k))) / sigma;
-    u_speed.push_back(splash::detail::rising_integral(pair_at(f.value, j), x_of_at(f.value, j), z) / total[j]);
-    u_angle.push_back(rising_angle_cdf(sample.angle[i], points.x[j].dot(f.value.segment(k + 1, k)) + gamma * z, tau,
-                                       std::exp(sample.value[i]), min_vz));
+    const PointLaw& l = law[j];
+    const double z = (sample.value[i] - l.mu) / l.sigma;
+    u_speed.push_back(splash::detail::rising_integral(l.pair(min_vz), [&](double t) { return l.speed(t); }, z) / total[j]);
+    u_angle.push_back(rising_angle_cdf(sample.angle[i], l.angle_centre + l.gamma * z, l.tau, std::exp(sample.value[i]), min_vz));
   }
   set_goodness(out, ks("ln_speed", std::move(u_speed)));
   set_goodness(out, ks("ejection_angle", std::move(u_angle)));
@@ -514,7 +516,7 @@ EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const sp
   fit_rebound_angle(rebounds, rebound, regressors, out);
   fit_count_family(records, out);
   compare_families_per_point(records, out);
-  // The cut applies only where the records' launch velocities obey it (see the header); then the fit
+  // The cut applies only where the DEM's recorded velocities obey it (see the header); then the fit
   // without it starts the joint one.
   for (const auto& r : records) {
     for (const auto& ej : r.outcome.ejecta) out.ejecta_outside_rise += ej.vz < min_vz;

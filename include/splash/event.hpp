@@ -90,7 +90,7 @@ struct SplashEvent {
   Velocity rebound_velocity;     ///< zero without a rebound
   std::vector<Velocity> ejecta;  ///< one velocity per ejected grain
   /// The energy bound changed this event: an ejectum was drawn again, or the ejecta stopped short
-  /// (which the rise cut alone does with odds below 1e-17 an ejectum for the shipped models).
+  /// (which the rise cut alone does with odds below 1e-11 an ejectum for the shipped models).
   bool energy_limited = false;
 };
 

@@ -8,10 +8,12 @@
 #include <splash/model.hpp>
 
 #include "family_checks.hpp"
+#include "rise_cut.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
@@ -438,6 +440,39 @@ TEST(Event, UncorrelatedSpeedsHaveTheLogNormalsClosedForm) {
   EXPECT_NEAR(m.ejection_speed.variance, (std::exp(0.25) - 1.0) * std::exp(2.0 * mu + 0.25), 1e-10);
   EXPECT_NEAR(m.rebound_angle.mean, 90.0 * deg, 1e-9);
   EXPECT_NEAR(m.rebound_vx.mean, 0.0, 1e-9);
+}
+
+TEST(Event, TheRiseCutsRedrawsRarelyRunOut) {
+  // The sampler draws an ejectum up to 64 times before the event stops ejecting (event.cpp). Over the
+  // calibrated range of every shipped model with a rise cut, wherever it ejects, the share of draws
+  // that rise (rise_cut.hpp, the moments' integral) must keep 64 misses below 1e-11 (what event.cpp,
+  // event.hpp and docs/distributions.md say).
+  int cut_models = 0;
+  for (const auto& name : splash::Model::builtin_names()) {
+    const splash::Model model = splash::Model::builtin(name).with_range_policy(splash::RangePolicy::extrapolate);
+    if (!model.event_laws() || model.event_laws()->ejecta_rise == 0.0) continue;
+    ++cut_models;
+    SCOPED_TRACE(name);
+    const splash::CalibratedRange& range = model.range();
+    const splash::Bed bed = model.bed(range.co.hi, range.omega.hi);
+    const double rho = model.event_laws()->speed_angle_correlation;
+    double lowest = 1.0;
+    for (double fr = range.fr.lo; fr <= range.fr.hi; fr += 0.25) {
+      for (double theta = range.theta.lo; theta <= range.theta.hi + 1e-12; theta += 1.0 * deg) {
+        if (bed.ejecta(fr, theta).n_ej <= 0.0) continue;
+        const splash::EventFamilies f = bed.families(fr, theta);
+        const double mu = f.ejection_speed.mu, sigma = f.ejection_speed.sigma;
+        const double share = splash::detail::rising_fraction(
+            splash::detail::ejectum_pair(mu, sigma, f.ejection_angle.mu, f.ejection_angle.sigma, rho, f.min_ejecta_vz),
+            [&](double z) { return std::exp(mu + sigma * z); });
+        lowest = std::fmin(lowest, share);
+      }
+    }
+    EXPECT_LT(std::pow(1.0 - lowest, 64), 1e-11) << "lowest share that rises " << lowest;
+    std::printf("%s: lowest share of ejecta draws that rise %.3f, 64 misses %.2g\n", name.c_str(), lowest,
+                std::pow(1.0 - lowest, 64));
+  }
+  EXPECT_GE(cut_models, 1);
 }
 
 TEST(Event, ErrorsNameTheProblem) {
