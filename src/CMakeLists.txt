@@ -32,6 +32,7 @@ add_library(splash_objects OBJECT
   event.cpp
   ejecta_draws.cpp
   moments.cpp
+  comsalt_moments.cpp
   units.cpp
   model_file.cpp
   model.cpp

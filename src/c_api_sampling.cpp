@@ -73,7 +73,7 @@ int32_t splash_generator_split(splash_generator* generator, splash_generator** s
 }
 
 int32_t splash_model_has_distributions(const splash_model* model, int32_t* has) {
-  return guarded([&] { require(has, "has") = require(model, "model").model.event_laws() ? 1 : 0; });
+  return guarded([&] { require(has, "has") = require(model, "model").model.has_distributions() ? 1 : 0; });
 }
 
 int32_t splash_bed_sample_n(const splash_bed* bed, splash_generator* generator, int64_t n, const double* fr,

@@ -3,8 +3,10 @@
 // the batched call give the same draws.
 #include <splash/model.hpp>
 
+#include "comsalt_draws.hpp"
 #include "draws.hpp"
 #include "ejecta_draws.hpp"
+#include "event_sinks.hpp"
 #include "event_laws.hpp"
 #include "kernels.hpp"
 #include "model_impl.hpp"
@@ -23,32 +25,6 @@ namespace {
 /// shipped model below 1e-11).
 constexpr int energy_redraws = 16;
 constexpr int ejectum_draws = 64;
-
-struct EventSink {
-  SplashEvent& event;
-  void rebound(double e, double vx, double vz) {
-    event.rebound = true;
-    event.e = e;
-    event.rebound_velocity = {vx, vz};
-  }
-  void ejectum(double vx, double vz) { event.ejecta.push_back({vx, vz}); }
-  void energy_limited() { event.energy_limited = true; }
-};
-
-struct BatchSink {
-  EventBatch& batch;
-  std::size_t i;
-  void rebound(double, double vx, double vz) {
-    batch.rebound[i] = 1;
-    batch.rebound_vx[i] = vx;
-    batch.rebound_vz[i] = vz;
-  }
-  void ejectum(double vx, double vz) {
-    batch.ejecta_vx.push_back(vx);
-    batch.ejecta_vz.push_back(vz);
-  }
-  void energy_limited() { batch.energy_limited[i] = 1; }
-};
 
 /// One event of an impact with validated (fr, theta) and mean ejecta count n_mean on a bed of cohesion
 /// covariate chi, into `sink`.
@@ -129,12 +105,26 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   if (limited) sink.energy_limited();
 }
 
+/// An event of either family into `sink`.
+template <typename Sink>
+void draw_any_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
+                    Sink& sink) {
+  if (model.comsalt) {
+    if (fr > 0.0) detail::draw_comsalt_event(*model.comsalt, fr, n_mean, energy_redraws, g, sink);
+  } else {
+    draw_event(model, chi, fr, theta, n_mean, g, sink);
+  }
+}
+
 }  // namespace
 
 EventFamilies Bed::families(double fr, double theta) const {
   detail::require_distributions(*model_);
   const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
   if (fr == 0.0) detail::throw_invalid("Fr", -1, fr, "an impact at rest (Fr = 0) has no splash to draw from");
+  if (model_->data.comsalt) {
+    throw Error("model '" + model_->data.name + "' draws from COMSALT's families: Bed::comsalt_families gives them");
+  }
   const EventLaws& laws = *model_->data.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model_->data, fr, theta, chi_);
   EventFamilies f;
@@ -153,6 +143,29 @@ EventFamilies Bed::families(double fr, double theta) const {
   return f;
 }
 
+ComsaltFamilies Bed::comsalt_families(double fr, double theta) const {
+  detail::require_distributions(*model_);
+  const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
+  if (fr == 0.0) detail::throw_invalid("Fr", -1, fr, "an impact at rest (Fr = 0) has no splash to draw from");
+  if (!model_->data.comsalt) {
+    throw Error("model '" + model_->data.name + "' does not draw from COMSALT's families: Bed::families gives its own");
+  }
+  const ComsaltLaws& laws = *model_->data.comsalt;
+  constexpr double rad = detail::radians_per_degree;
+  ComsaltFamilies f;
+  f.rebound_probability = detail::comsalt_rebound_probability(laws, fr);
+  f.e_squared = {laws.e_squared_mean, laws.e_squared_sd};
+  f.e_squared_lo = laws.e_squared_lo;
+  f.e_squared_hi = laws.e_squared_hi;
+  f.rebound_angle = {laws.rebound_angle_mean_deg * rad};
+  f.ejection_angle = {laws.ejection_angle_mean_deg * rad};
+  f.angle_lo = laws.angle_lo_deg * rad;
+  f.angle_hi = laws.angle_hi_deg * rad;
+  f.ejecta_count_mean = n_mean;
+  f.ejection_speed_scale = laws.ejection_speed_scale;
+  return f;
+}
+
 SplashEvent Bed::sample(double fr, double theta, Generator& g) const {
   SplashEvent event;
   sample(fr, theta, g, event);
@@ -167,8 +180,8 @@ void Bed::sample(double fr, double theta, Generator& g, SplashEvent& event) cons
   event.rebound_velocity = {};
   event.ejecta.clear();  // keeps its capacity
   event.energy_limited = false;
-  EventSink sink{event};
-  draw_event(model_->data, chi_, fr, theta, n_mean, g, sink);
+  detail::EventSink sink{event};
+  draw_any_event(model_->data, chi_, fr, theta, n_mean, g, sink);
 }
 
 void Bed::sample(std::size_t n, const double* fr, const double* theta, Generator& g, EventBatch& out) const {
@@ -183,8 +196,8 @@ void Bed::sample(std::size_t n, const double* fr, const double* theta, Generator
   out.ejecta_vz.clear();
   out.energy_limited.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    BatchSink sink{out, i};
-    draw_event(model_->data, chi_, fr[i], theta[i], n_mean[i], g, sink);
+    detail::BatchSink sink{out, i};
+    draw_any_event(model_->data, chi_, fr[i], theta[i], n_mean[i], g, sink);
     out.ejecta_begin[i + 1] = static_cast<std::int64_t>(out.ejecta_vx.size());
   }
 }

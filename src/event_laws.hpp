@@ -88,7 +88,7 @@ inline ImpactCentres impact_centres(const ModelData& model, double fr, double th
 
 /// Throws Error for a model that gives means only.
 inline void require_distributions(const Model::Impl& impl) {
-  if (!impl.data.distributions) {
+  if (!impl.data.has_distributions()) {
     throw Error("model '" + impl.data.name +
                 "' gives means only (no [distributions] section), so it cannot sample or give moments; models "
                 "with distributions: see `splash models`");

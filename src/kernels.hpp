@@ -162,15 +162,22 @@ inline double n0_break(const CohesionLaw& law) { return law.co_c0_n0 > 0.0 ? law
 /// Eq. 24. A threshold that does not rise with Co (beta_frc = 0) leaves the break to N0's exponents
 /// (and N0's own break); with neither, Co changes nothing: no break.
 inline double critical_cohesion(const CohesionLaw& law, double omega) {
+  if (law.form == CohesionForm::effective_gravity) return 0.0;
   if (omega <= 0.0) return std::numeric_limits<double>::infinity();
   if (law.beta_frc > 0.0) return law.co_c0 * std::pow(omega / law.omega0, -law.delta_frc / law.beta_frc);
   if (law.beta_n0 > 0.0) return n0_break(law) * std::pow(omega / law.omega0, -law.delta_n0 / law.beta_n0);
   return std::numeric_limits<double>::infinity();
 }
 
-/// Eqs. 22-23, each clipped at its cohesionless value so that it is continuous at its break.
+/// Eqs. 22-23, each clipped at its cohesionless value so that it is continuous at its break; or an
+/// effective gravity, whose Co need not come from liquid bridges (Omega does not enter).
 inline CohesionFactors cohesion(const CohesionLaw& law, double co, double omega) {
   CohesionFactors out;
+  if (law.form == CohesionForm::effective_gravity) {
+    out.n0_factor = 1.0 / std::sqrt(1.0 + co);
+    out.cohesive = co > 0.0;
+    return out;
+  }
   if (omega <= 0.0 || co <= 0.0) return out;  // no bridges, or no capillary force: cohesionless
   const double log_co = std::log(co / law.co_c0);
   const double log_omega = std::log(omega / law.omega0);

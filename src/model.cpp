@@ -221,6 +221,8 @@ std::optional<CohesionLaw> Model::cohesion_law() const { return impl_->data.cohe
 const EventLaws* Model::event_laws() const noexcept {
   return impl_->data.distributions ? &*impl_->data.distributions : nullptr;
 }
+const ComsaltLaws* Model::comsalt_laws() const noexcept { return impl_->data.comsalt ? &*impl_->data.comsalt : nullptr; }
+bool Model::has_distributions() const noexcept { return impl_->data.has_distributions(); }
 
 std::optional<double> Model::uncertainty(std::string_view key) const {
   for (const auto& [k, v] : impl_->data.uncertainties) {

@@ -9,6 +9,7 @@
 #include "validate.hpp"
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace splash::detail {
@@ -97,6 +98,18 @@ std::optional<CohesionLaw> read_cohesion(ModelReader& root) {
   if (!table) return std::nullopt;
   ModelReader reader(root.origin(), *table, "cohesion");
   CohesionLaw law;
+  if (reader.find("form")) {
+    const std::string form = reader.string("form");
+    if (form == "effective_gravity") {
+      law.form = CohesionForm::effective_gravity;
+      reader.reject_unknown({"form"});
+      return law;
+    }
+    if (form != "power_laws") {
+      reader.fail(reader.find("form"), "form",
+                  "unknown cohesion form \"" + form + "\" (expected power_laws or effective_gravity)");
+    }
+  }
   law.co_c0 = reader.number("Co_c0", positive, "> 0");
   law.omega0 = reader.number("Omega0", [](double x) { return x > 0.0 && x < 1.0; }, "in (0, 1) (a mass fraction)");
   law.beta_frc = reader.number("beta_Frc", non_negative, ">= 0");
@@ -104,7 +117,7 @@ std::optional<CohesionLaw> read_cohesion(ModelReader& root) {
   law.delta_frc = reader.number("delta_Frc", non_negative, ">= 0");
   law.delta_n0 = reader.number("delta_N0", non_negative, ">= 0");
   if (reader.find("Co_c0_N0")) law.co_c0_n0 = reader.number("Co_c0_N0", positive, "> 0");
-  reader.reject_unknown({"Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"});
+  reader.reject_unknown({"form", "Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"});
   return law;
 }
 
@@ -132,10 +145,7 @@ const std::initializer_list<std::string_view> ejecta_distribution_keys = {
 const std::initializer_list<std::string_view> poisson_ejecta_distribution_keys = {
     "count", "ln_speed", "ln_speed_sd", "angle_deg", "angle_sd_deg", "speed_angle_correlation", "rise"};
 
-std::optional<EventLaws> read_distributions(ModelReader& root) {
-  const toml::table* table = root.subtable("distributions", false);
-  if (!table) return std::nullopt;
-  ModelReader reader(root.origin(), *table, "distributions");
+EventLaws read_event_laws(ModelReader& root, ModelReader& reader) {
   EventLaws laws;
   {
     ModelReader rebound(root.origin(), *reader.subtable("rebound", true), "distributions.rebound");
@@ -169,8 +179,62 @@ std::optional<EventLaws> read_distributions(ModelReader& root) {
     }
     ejecta.reject_unknown(laws.count == CountFamily::poisson ? poisson_ejecta_distribution_keys : ejecta_distribution_keys);
   }
-  reader.reject_unknown({"rebound", "ejecta"});
   return laws;
+}
+
+/// [low, high] with low < high, both obeying `rule`.
+Interval open_interval(ModelReader& reader, std::string_view key, const std::function<bool(double)>& rule,
+                       std::string_view rule_text) {
+  const Interval i = reader.interval(key, rule, rule_text);
+  if (!(i.lo < i.hi)) reader.fail(reader.find(key), key, "needs low < high, not an empty range");
+  return i;
+}
+
+ComsaltLaws read_comsalt(ModelReader& root, ModelReader& reader) {
+  ComsaltLaws laws;
+  const Interval angles = open_interval(reader, "angle_clip_deg", [](double x) { return x >= 0.0 && x <= 180.0; },
+                                        "in [0, 180] degrees");
+  laws.angle_lo_deg = angles.lo;
+  laws.angle_hi_deg = angles.hi;
+  {
+    ModelReader rebound(root.origin(), *reader.subtable("rebound", true), "distributions.rebound");
+    laws.rebound_probability_max = rebound.number("probability_max", [](double x) { return x > 0.0 && x <= 1.0; }, "in (0, 1]");
+    laws.rebound_fr_scale = rebound.number("probability_fr_scale", positive, "> 0");
+    laws.e_squared_mean = rebound.number("e_squared_mean", any_finite, "finite");
+    laws.e_squared_sd = rebound.number("e_squared_sd", positive, "> 0");
+    const Interval clip = open_interval(rebound, "e_squared_clip", [](double x) { return x >= 0.0 && x <= 1.0; }, "in [0, 1]");
+    laws.e_squared_lo = clip.lo;
+    laws.e_squared_hi = clip.hi;
+    laws.rebound_angle_mean_deg = rebound.number("angle_mean_deg", positive, "> 0");
+    rebound.reject_unknown({"probability_max", "probability_fr_scale", "e_squared_mean", "e_squared_sd", "e_squared_clip",
+                            "angle_mean_deg"});
+  }
+  {
+    ModelReader ejecta(root.origin(), *reader.subtable("ejecta", true), "distributions.ejecta");
+    laws.ejection_speed_scale = ejecta.number("speed_scale", positive, "> 0");
+    laws.ejection_angle_mean_deg = ejecta.number("angle_mean_deg", positive, "> 0");
+    ejecta.reject_unknown({"speed_scale", "angle_mean_deg"});
+  }
+  return laws;
+}
+
+/// [distributions]: this project's families (family = "splash", the default: EventLaws) or COMSALT's
+/// (family = "kok-renno-2009": ComsaltLaws).
+void read_distributions(ModelReader& root, ModelData& data) {
+  const toml::table* table = root.subtable("distributions", false);
+  if (!table) return;
+  ModelReader reader(root.origin(), *table, "distributions");
+  const std::string family = reader.find("family") ? reader.string("family") : "splash";
+  if (family == "splash") {
+    data.distributions = read_event_laws(root, reader);
+    reader.reject_unknown({"family", "rebound", "ejecta"});
+  } else if (family == "kok-renno-2009") {
+    data.comsalt = read_comsalt(root, reader);
+    reader.reject_unknown({"family", "angle_clip_deg", "rebound", "ejecta"});
+  } else {
+    reader.fail(reader.find("family"), "family",
+                "unknown distribution family \"" + family + "\" (expected splash or kok-renno-2009)");
+  }
 }
 
 CalibratedRange read_range(ModelReader& root) {
@@ -269,7 +333,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.rebound = read_rebound(root);
   data.ejecta = read_ejecta(root);
   data.cohesion = read_cohesion(root);
-  data.distributions = read_distributions(root);
+  read_distributions(root, data);
   if (data.distributions) {
     data.e_floor = normal_end(-1.0 / data.distributions->e_cv);
     data.min_ejecta_vz = std::sqrt(2.0 * data.distributions->ejecta_rise);

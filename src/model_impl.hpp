@@ -32,6 +32,8 @@ struct ModelData {
   EjectaLaw ejecta;
   std::optional<CohesionLaw> cohesion;
   std::optional<EventLaws> distributions;  ///< the [distributions] section: what sampling needs
+  std::optional<ComsaltLaws> comsalt;      ///< or COMSALT's families in its place
+  bool has_distributions() const noexcept { return distributions || comsalt; }
   /// e's truncation at 0, standardised, is -1 / e_cv at every impact (e's sd is e_cv times its centre):
   /// its terms are the model's constants, computed once here instead of at every event.
   NormalEnd e_floor;

@@ -9,6 +9,7 @@
 #include <splash/model.hpp>
 
 #include "event_laws.hpp"
+#include "impact_raw.hpp"
 #include "model_impl.hpp"
 #include "rise_cut.hpp"
 #include "validate.hpp"
@@ -18,38 +19,17 @@
 namespace splash {
 namespace {
 
+using detail::AngleRaw;
+using detail::ImpactRaw;
 using detail::integrate;
+using detail::Raw;
 
-// Panels of 40 Gauss-Legendre nodes: over an angle's window, and over each piece of an impact-speed
+// Panels of 20 Gauss-Legendre nodes: over an angle's window, and over each piece of an impact-speed
 // distribution (either side of Fr_c). With rise_cut.hpp's two over z, every moment of the shipped
 // models is within 4.7e-8 (one impact) and 3.6e-8 (over speeds) of 16, 8 and 16 panels; two over the
 // speeds would be 6e-6 off (docs/performance.md).
 constexpr int angle_panels = 1;
 constexpr int speed_panels = 4;
-
-/// E[X], E[X^2] of one quantity.
-struct Raw {
-  double m1 = 0.0, m2 = 0.0;
-  void add(const Raw& r, double weight) {
-    m1 += weight * r.m1;
-    m2 += weight * r.m2;
-  }
-  void scale(double s) {
-    m1 *= s;
-    m2 *= s;
-  }
-  Moment moment() const { return {m1, std::fmax(0.0, m2 - m1 * m1)}; }
-};
-
-/// Expectations of an angle under a normal truncated to (0, pi): the angle and its cosine and sine.
-struct AngleRaw {
-  Raw angle, cos, sin;
-  void add(const AngleRaw& r, double weight) {
-    angle.add(r.angle, weight);
-    cos.add(r.cos, weight);
-    sin.add(r.sin, weight);
-  }
-};
 
 /// An angle's normal(mu, sd) truncated to (0, pi), restricted to the window where it rises: its raw
 /// moments there, and `share`, the window's part of the truncated normal (closed form). The quadrature
@@ -112,26 +92,9 @@ PairRaw rising_pair_raw(const detail::RisingPair& p, X&& x_of) {
   return r;
 }
 
-/// Raw moments of one impact, each with the weight that averages it over impacts.
-struct ImpactRaw {
-  double probability = 0.0;  // weight of the rebound quantities
-  Raw e, rebound_vx, rebound_vz;
-  AngleRaw rebound_angle;
-  Raw count;
-  double count_mean = 0.0;  // weight of the per-grain quantities
-  Raw speed, ejection_vx, ejection_vz;
-  AngleRaw ejection_angle;
-  double fr = 0.0, fr_cos = 0.0, fr_sin = 0.0, energy_in = 0.0, energy_out = 0.0;
-  double momentum_out_x = 0.0, momentum_out_z = 0.0;
-};
-
-ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, double theta, double n_mean) {
+/// Raw moments of one impact with Fr > 0 under this project's families (EventLaws).
+ImpactRaw splash_impact_raw(const detail::ModelData& model, double chi, double fr, double theta, double n_mean) {
   ImpactRaw r;
-  r.fr = fr;
-  r.fr_cos = fr * std::cos(theta);
-  r.fr_sin = fr * std::sin(theta);
-  r.energy_in = fr * fr;
-  if (fr == 0.0) return r;
   const EventLaws& laws = *model.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
 
@@ -184,6 +147,19 @@ ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, doub
   r.energy_out = r.probability * fr * fr * r.e.m2 + n_mean * r.speed.m2;
   r.momentum_out_x = r.probability * r.rebound_vx.m1 + n_mean * r.ejection_vx.m1;
   r.momentum_out_z = r.probability * r.rebound_vz.m1 + n_mean * r.ejection_vz.m1;
+  return r;
+}
+
+/// Raw moments of one impact (Fr >= 0) under the model's families, with the impact's own.
+ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, double theta, double n_mean) {
+  ImpactRaw r;
+  if (fr > 0.0) {
+    r = model.comsalt ? detail::comsalt_impact_raw(*model.comsalt, fr, n_mean)
+                      : splash_impact_raw(model, chi, fr, theta, n_mean);
+  }
+  r.fr_cos = fr * std::cos(theta);
+  r.fr_sin = fr * std::sin(theta);
+  r.energy_in = fr * fr;
   return r;
 }
 

@@ -71,7 +71,7 @@ inline double window_share(double centre, double sd, RiseWindow w) {
 /// mass beyond is below 2e-19).
 template <typename F>
 void for_each_z_node(double z_lo, double z_hi, double z_cut, F&& f) {
-  // Two panels of 40 Gauss-Legendre nodes: every moment of the shipped models within 2.8e-9 of 16
+  // Two panels of 20 Gauss-Legendre nodes: every moment of the shipped models within 2.8e-9 of 16
   // panels, and the fit's values and standard errors within 1e-4 of a standard error and 1.5e-4 of
   // theirs with 4, 8 and 16 (docs/performance.md).
   constexpr int panels = 2;

@@ -77,6 +77,36 @@ struct EventLaws {
   double ejecta_rise = 0.0;
 };
 
+/// The COMSALT splash of Kok and Renno (2009) (docs/distributions.md): the [distributions] of a model
+/// file with family = "kok-renno-2009", drawn instead of EventLaws' families. Every draw is independent
+/// of the impact angle:
+///   - rebound with probability p_max (1 - exp(-Fr / fr_scale)) (Anderson and Haff 1991);
+///   - e = alpha_R = sqrt(X), X ~ normal(e_squared_mean, e_squared_sd) clipped to [e_squared_lo,
+///     e_squared_hi] (values beyond an end are set to it);
+///   - the rebound angle exponential with mean rebound_angle_mean_deg, clipped to [angle_lo_deg,
+///     angle_hi_deg], independent of e;
+///   - the ejecta count N_ej (the model's means laws, with its cohesion) rounded up with the probability
+///     of its fractional part and down otherwise, independent of the rebound;
+///   - each ejectum's speed exponential with mean ejection_speed_scale (1 - e) (e = 0 without a
+///     rebound: the impactor's momentum not spent on its rebound goes to the ejecta), its angle
+///     exponential with mean ejection_angle_mean_deg, clipped like the rebound's.
+/// COMSALT's bound replaces the energy bound above: the speeds of the rebound and the ejecta sum to at
+/// most the impact's (which bounds their energy too); an ejectum that does not fit is drawn again, at
+/// most 16 times, and SplashEvent::energy_limited says when it was. There is no rise cut. Units as above.
+struct ComsaltLaws {
+  double rebound_probability_max = 0.96;  ///< p_max, in (0, 1]
+  double rebound_fr_scale = 20.2;         ///< fr_scale, > 0: (1 m/s) / sqrt(g d), 20.2 at d = 250 um
+  double e_squared_mean = 0.45;           ///< centre of alpha_R^2's normal
+  double e_squared_sd = 0.22;             ///< its sd, > 0
+  double e_squared_lo = 0.01;             ///< its clip, 0 <= lo < hi <= 1
+  double e_squared_hi = 0.999;
+  double rebound_angle_mean_deg = 40.0;   ///< > 0
+  double ejection_angle_mean_deg = 50.0;  ///< > 0
+  double angle_lo_deg = 1.0;              ///< both angles' clip, 0 <= lo < hi <= 180
+  double angle_hi_deg = 179.0;
+  double ejection_speed_scale = 20.0;     ///< sqrt(g d), > 0: 1 / (2.5 a) with a = 0.02 of N_ej = a Fr
+};
+
 /// A velocity in the impact's vertical plane, in units of sqrt(g d).
 struct Velocity {
   double x = 0.0;  ///< along the impact's horizontal motion
@@ -152,6 +182,22 @@ struct EventFamilies {
   std::variant<Poisson, NegativeBinomial> count;
   LogNormal ejection_speed;
   TruncatedNormal ejection_angle;
+};
+
+/// The families a COMSALT event (ComsaltLaws) is drawn from at one impact, as values for pdf, cdf,
+/// quantile, mean and variance (distributions.hpp): each before its clip (a draw beyond an end is set
+/// to it, so the clipped family has point masses there), angles in radians.
+struct ComsaltFamilies {
+  double rebound_probability = 0.0;
+  Normal e_squared;              ///< X of e = sqrt(X), before the clip to [e_squared_lo, e_squared_hi]
+  double e_squared_lo = 0.0, e_squared_hi = 1.0;
+  Exponential rebound_angle;     ///< before the clip to [angle_lo, angle_hi]
+  Exponential ejection_angle;    ///< the same clip
+  double angle_lo = 0.0, angle_hi = 0.0;  ///< radians
+  double ejecta_count_mean = 0.0;  ///< N_ej: the count is its floor or its ceiling
+  double ejection_speed_scale = 0.0;  ///< sqrt(g d)
+  /// The ejection speed of an event with restitution e (0 without a rebound; e < 1).
+  Exponential ejection_speed(double e) const { return Exponential{ejection_speed_scale * (1.0 - e)}; }
 };
 
 /// A distribution of impact Froude numbers, as continuum codes assume (a truncated normal must have

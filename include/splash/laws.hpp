@@ -12,6 +12,8 @@
 
 #include <splash/export.hpp>
 
+#include <cstdint>
+
 namespace splash {
 
 /// Mean rebound of the incident grain, Eqs. 8-9: e = A - B sin(theta), e_z = A_z / sin(theta) - B_z.
@@ -28,6 +30,16 @@ struct ReboundLaw {
 struct EjectaLaw {
   double fr_c0 = 12.0;  ///< threshold Froude number of a dry bed
   double alpha = 0.61;  ///< ejecta per unit Froude number per unit energy fraction
+};
+
+/// The form of a cohesion law.
+enum class CohesionForm : std::int32_t {
+  power_laws = 0,        ///< Eqs. 22-24, the paper's (the fields of CohesionLaw below)
+  /// Kok and Renno (2009, COMSALT): cohesion as an effective gravity g_eff = g (1 + Co), which scales
+  /// the ejecta count by sqrt(g / g_eff): N0 = N0^(0) / sqrt(1 + Co), Fr_c = Fr_c0, at any Omega (Co,
+  /// the bonding force over the weight, is COMSALT's 6 beta / (pi rho_p g d^2); docs/distributions.md).
+  /// The power laws' fields are then unused.
+  effective_gravity = 1
 };
 
 /// Cohesion scalings, Eqs. 22-24 (combined form; Eqs. 13-14 and 20-21 are its one-variable cuts):
@@ -49,6 +61,7 @@ struct CohesionLaw {
   /// break. Dimensionless, like co_c0; model files require it > 0 where given.
   /// (Last, so that initialisers in the order above keep their meaning.)
   double co_c0_n0 = 0.0;
+  CohesionForm form = CohesionForm::power_laws;
 };
 
 /// Inputs of the energetic threshold estimate, Eqs. 31-32 (bridge volume from Eq. 7).
@@ -81,6 +94,7 @@ SPLASH_API double ejecta_mean_linear(double n0, double fr, double fr_c);
 /// Eq. 24 (= Eq. 30 with the paper's exponents): Co_c(Omega) = Co_c0 (Omega/Omega0)^(-delta_frc/beta_frc),
 /// the cohesion number above which Fr_c rises; +infinity at Omega = 0. With beta_frc = 0 (a threshold
 /// that does not rise with Co) the break is N0's, delta_n0/beta_n0; with beta_n0 = 0 too, +infinity.
+/// An effective gravity departs from the cohesionless law at any Co > 0: 0.
 SPLASH_API double critical_cohesion_number(const CohesionLaw& law, double omega);
 
 /// Eqs. 22-23 as factors on the cohesionless Fr_c0 and N0^(0).

@@ -108,8 +108,13 @@ class SPLASH_API Model {
   /// Co and Omega, under the range policy).
   std::optional<CohesionLaw> cohesion_law() const;
   /// The distributions of a splash event (the file's [distributions]), or null for a model that gives
-  /// means only: such a model cannot sample (Bed::sample and Bed::moments throw Error).
+  /// means only or draws COMSALT's families (comsalt_laws()).
   const EventLaws* event_laws() const noexcept;
+  /// The COMSALT families (a [distributions] section with family = "kok-renno-2009"), or null.
+  const ComsaltLaws* comsalt_laws() const noexcept;
+  /// Whether the model can sample events and give their moments: event_laws() or comsalt_laws() is
+  /// set. Without either (a model of means only) Bed::sample and Bed::moments throw Error.
+  bool has_distributions() const noexcept;
   /// Standard error of a parameter by its key path in the file (e.g. "ejecta.alpha", or
   /// "distributions.rebound.angle_deg[1]" for one coefficient of a predictor), if the file gives one.
   std::optional<double> uncertainty(std::string_view key) const;
@@ -166,8 +171,11 @@ class SPLASH_API Bed {
   /// same as n scalar calls. Every element is checked first; on a bad one this throws Error naming its
   /// index and draws nothing.
   void sample(std::size_t n, const double* fr, const double* theta, Generator& g, EventBatch& out) const;
-  /// The families the event of one impact (Fr > 0) is drawn from. Same checks and errors as sample().
+  /// The families the event of one impact (Fr > 0) is drawn from. Same checks and errors as sample();
+  /// throws Error for a model with COMSALT's families, which comsalt_families() gives.
   EventFamilies families(double fr, double theta) const;
+  /// The COMSALT families of one impact (Fr > 0); throws Error for a model with other families.
+  ComsaltFamilies comsalt_families(double fr, double theta) const;
   /// Means and variances of the event of one impact (EventMoments), from the families' closed forms
   /// and Boost.Math quadrature. Same checks and errors as sample().
   EventMoments moments(double fr, double theta) const;

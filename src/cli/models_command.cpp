@@ -38,7 +38,7 @@ void run_models(const ModelsOptions& o) {
   for (const Model& m : models) {
     const CalibratedRange& r = m.range();
     table.add_row({m.name(), m.source().kind, std::string(m.cohesion_law() ? "yes" : "no"),
-                   std::string(m.event_laws() ? "yes" : "no"), interval_text(r.fr),
+                   std::string(m.event_laws() ? "yes" : (m.comsalt_laws() ? "comsalt" : "no")), interval_text(r.fr),
                    interval_text(r.theta, 180.0 / 3.14159265358979323846), interval_text(r.co), interval_text(r.omega),
                    m.source().doi.empty() ? std::string("-") : m.source().doi, m.origin(), m.source().citation});
   }

@@ -1,6 +1,7 @@
 // Splash events per second per core (issue: Distributions; target 5e6 events/s with five ejecta on
 // average): Bed::sample batched over 65,536 impacts and one at a time, on the shipped dry and moist
-// models. The impact (Fr, theta) is chosen per model so that the mean ejecta count is 5.
+// models and on COMSALT's (kok2009). The impact (Fr, theta) is chosen per model so that the mean ejecta
+// count is 5.
 #include <splash/model.hpp>
 
 #include <benchmark/benchmark.h>
@@ -31,6 +32,7 @@ void BM_EventsBatched(benchmark::State& state, const char* model, double co, dou
 }
 BENCHMARK_CAPTURE(BM_EventsBatched, dem2d_dry, "dem2d-dry", 0.0, 0.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EventsBatched, dem2d_moist_wet_bed, "dem2d-moist", 10.0, 0.01)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EventsBatched, kok2009_comsalt, "kok2009", 0.0, 0.0)->Unit(benchmark::kMillisecond);
 
 void BM_EventsOneByOne(benchmark::State& state) {
   const splash::Bed bed = splash::Model::builtin("dem2d-dry").bed(0.0, 0.0);

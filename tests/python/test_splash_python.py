@@ -131,6 +131,15 @@ class Events(unittest.TestCase):
         c = bed.sample(np.full(100, 30.0), radians(20), g.split())
         self.assertFalse(np.array_equal(a.rebound_vz, c.rebound_vz))
 
+    def test_the_comsalt_set_samples_through_the_c_api(self):
+        # kok2009's own families (ComsaltLaws): at Fr = 40 its count is 0 or 1, 0.02 Fr = 0.8 on average.
+        model = splash.Model("kok2009")
+        self.assertTrue(model.has_distributions)
+        events = model.bed(0, 0).sample(np.full(20000, 40.0), radians(30), splash.Generator(5))
+        counts = events.ejecta_count
+        self.assertLessEqual(counts.max(), 1)
+        self.assertAlmostEqual(counts.mean(), 0.8, delta=5 * np.sqrt(0.16 / 20000))
+
     def test_a_model_of_means_cannot_sample(self):
         model = splash.Model("beladjine2007")
         self.assertFalse(model.has_distributions)

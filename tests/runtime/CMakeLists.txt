@@ -6,7 +6,8 @@ add_executable(test_runtime
   test_kernels.cpp
   test_distributions.cpp
   test_sampling.cpp
-  test_event.cpp)
+  test_event.cpp
+  test_comsalt.cpp)
 target_link_libraries(test_runtime PRIVATE splash::splash GTest::gtest_main)
 # test_kernels.cpp checks an internal header-only kernel.
 target_include_directories(test_runtime PRIVATE "${PROJECT_SOURCE_DIR}/src")

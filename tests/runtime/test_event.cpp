@@ -8,6 +8,7 @@
 #include <splash/model.hpp>
 
 #include "family_checks.hpp"
+#include "refused_edits.hpp"
 #include "rise_cut.hpp"
 
 #include <gtest/gtest.h>
@@ -72,7 +73,7 @@ std::vector<splash::Model> models_with_distributions() {
   std::vector<splash::Model> out{test_event_model(), rising_test_model()};
   for (const auto& name : splash::Model::builtin_names()) {
     splash::Model m = splash::Model::builtin(name);
-    if (m.event_laws()) out.push_back(m.with_range_policy(splash::RangePolicy::extrapolate));
+    if (m.has_distributions()) out.push_back(m.with_range_policy(splash::RangePolicy::extrapolate));
   }
   return out;
 }
@@ -123,7 +124,13 @@ bool check_impact(const splash::Bed& bed, double fr, double theta, std::uint64_t
   splash::Generator g(seed);
   Tally rebound, e, rebound_angle, rebound_vz, count, speed, angle, vx, vz;
   int limited = 0;
-  const splash::EventFamilies families = bed.families(fr, theta);
+  bool comsalt = false;  // COMSALT's families have no rise cut
+  try {
+    bed.comsalt_families(fr, theta);
+    comsalt = true;
+  } catch (const splash::Error&) {
+  }
+  const double min_ejecta_vz = comsalt ? 0.0 : bed.families(fr, theta).min_ejecta_vz;
   for (int i = 0; i < events; ++i) {
     const splash::SplashEvent ev = bed.sample(fr, theta, g);
     limited += ev.energy_limited;
@@ -143,7 +150,7 @@ bool check_impact(const splash::Bed& bed, double fr, double theta, std::uint64_t
       vx.add(v.x);
       vz.add(v.z);
       energy += s2;
-      EXPECT_GE(v.z, families.min_ejecta_vz) << "event " << i << ": an ejectum that cannot rise";
+      EXPECT_GE(v.z, min_ejecta_vz) << "event " << i << ": an ejectum that cannot rise";
     }
     EXPECT_LE(energy, fr * fr * (1.0 + 1e-12)) << "event " << i << " carries more energy than the impact";
   }
@@ -172,12 +179,16 @@ TEST(Event, SampleMeansConvergeToTheMomentsForEveryModelWithDistributions) {
   for (const auto& model : models) {
     SCOPED_TRACE(model.name());
     const splash::Bed bed = model.bed(0.0, 0.0);
+    // COMSALT's bound (its ejecta's speeds summed within the impact's, docs/distributions.md) binds in
+    // more than 0.1 % of the events up to Fr ~ 400, where its count of 0.02 Fr exponentials still
+    // reaches 2.5 times its mean sum: its families are compared beyond.
+    const double fast = model.comsalt_laws() ? 600.0 : 120.0;
     int compared = check_impact(bed, 40.0, 12.0 * deg, 11);
     compared += check_impact(bed, 60.0, 40.0 * deg, 12);
-    compared += check_impact(bed, 120.0, 90.0 * deg, 13);
+    compared += check_impact(bed, fast, 90.0 * deg, 13);
     EXPECT_GE(compared, 1) << "the energy bound changed more than 0.1 % of the events at every impact";
-    if (model.cohesion_law()) {  // a wet bed moves the centres through the cohesion covariate
-      EXPECT_TRUE(check_impact(model.bed(3.0, 0.01), 120.0, 60.0 * deg, 14)) << "energy bound binding on the wet bed";
+    if (model.cohesion_law()) {  // a wet bed moves the centres (the cohesion covariate, or COMSALT's g_eff)
+      EXPECT_TRUE(check_impact(model.bed(3.0, 0.01), fast, 60.0 * deg, 14)) << "energy bound binding on the wet bed";
     }
   }
 }
@@ -214,10 +225,26 @@ TEST(Event, EveryFamilyOfEveryShippedModelIsConsistent) {
       EXPECT_EQ(std::visit([](const auto& count) { return splash::mean(count); }, f.count), bed.ejecta(fr, theta).n_ej);
     }
   };
+  // COMSALT's: the families before their clips, and the speed's at the mean e.
+  auto check_comsalt_bed = [](const splash::Bed& bed) {
+    SCOPED_TRACE("Co = " + std::to_string(bed.co()));
+    for (const auto& [fr, theta] : {std::pair{40.0, 12.0 * deg}, std::pair{25.0, 70.0 * deg}}) {
+      const splash::ComsaltFamilies f = bed.comsalt_families(fr, theta);
+      EXPECT_GT(f.rebound_probability, 0.0);
+      EXPECT_LE(f.rebound_probability, 1.0);
+      family_checks::expect_continuous_family(f.e_squared, -family_checks::inf, family_checks::inf, "e^2");
+      family_checks::expect_continuous_family(f.rebound_angle, 0.0, family_checks::inf, "rebound angle");
+      family_checks::expect_continuous_family(f.ejection_angle, 0.0, family_checks::inf, "ejection angle");
+      const double e = bed.moments(fr, theta).e.mean;
+      family_checks::expect_continuous_family(f.ejection_speed(e), 0.0, family_checks::inf, "ejection speed");
+      EXPECT_EQ(f.ejecta_count_mean, bed.ejecta(fr, theta).n_ej);
+    }
+  };
   for (const auto& model : models_with_distributions()) {
     SCOPED_TRACE(model.name());
-    check_bed(model.bed(0.0, 0.0));
-    if (model.cohesion_law()) check_bed(model.bed(30.0, 0.01));
+    const auto check = model.comsalt_laws() ? +check_comsalt_bed : +check_bed;
+    check(model.bed(0.0, 0.0));
+    if (model.cohesion_law()) check(model.bed(30.0, 0.01));
   }
   EXPECT_THROW(splash::Model::builtin("dem2d-dry").bed(0.0, 0.0).families(0.0, 0.3), splash::Error);
 }
@@ -588,33 +615,19 @@ TEST(Event, ErrorsNameTheProblem) {
 }
 
 TEST(Event, ModelFilesWithBrokenDistributionsAreRefused) {
-  struct Case {
-    const char* from;
-    const char* to;
-    const char* message;
-  };
-  const Case cases[] = {
-      {"angle_sd_deg = 30.0\ne_angle", "angle_sd_deg = -3.0\ne_angle", "angle_sd_deg"},
-      {"e_angle_correlation = -0.6", "", "e_angle_correlation"},
-      {"probability_logit = [-4.0, 2.5, -1.5]", "probability_logit = [-4.0, 2.5]", "three or four numbers"},
-      {"count = \"negative_binomial\"", "count = \"geometric\"", "unknown count family"},
-      {"speed_angle_correlation = -0.4", "speed_angle_correlation = 1.0", "in (-1, 1)"},
-      {"count_shape = 6.0\n", "", "count_shape"},
-      {"e_cv = 0.3", "e_cv = 0.3\nspread = 1", "unknown key"},
-      {"speed_angle_correlation = -0.4", "speed_angle_correlation = -0.4\nrise = -1.0", "rise"},
-  };
-  for (const Case& c : cases) {
-    std::string text = test_model;
-    const auto at = text.find(c.from);
-    ASSERT_NE(at, std::string::npos) << c.from;
-    text.replace(at, std::string(c.from).size(), c.to);
-    try {
-      splash::Model::from_toml(text, "broken.toml");
-      ADD_FAILURE() << "accepted: " << c.to;
-    } catch (const splash::ModelFileError& e) {
-      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
-    }
-  }
+  expect_each_edit_refused(
+      test_model,
+      {
+          {"angle_sd_deg = 30.0\ne_angle", "angle_sd_deg = -3.0\ne_angle", "angle_sd_deg"},
+          {"e_angle_correlation = -0.6", "", "e_angle_correlation"},
+          {"probability_logit = [-4.0, 2.5, -1.5]", "probability_logit = [-4.0, 2.5]", "three or four numbers"},
+          {"count = \"negative_binomial\"", "count = \"geometric\"", "unknown count family"},
+          {"speed_angle_correlation = -0.4", "speed_angle_correlation = 1.0", "in (-1, 1)"},
+          {"count_shape = 6.0\n", "", "count_shape"},
+          {"e_cv = 0.3", "e_cv = 0.3\nspread = 1", "unknown key"},
+          {"speed_angle_correlation = -0.4", "speed_angle_correlation = -0.4\nrise = -1.0", "rise"},
+          {"[distributions.rebound]", "[distributions]\nfamily = \"dem\"\n[distributions.rebound]", "unknown distribution family"},
+      });
 }
 
 }  // namespace
