@@ -18,7 +18,7 @@ inline double comsalt_rebound_probability(const ComsaltLaws& laws, double fr) {
   return laws.rebound_probability_max * -std::expm1(-fr / laws.rebound_fr_scale);
 }
 
-/// An exponential of mean `mean` (degrees) clipped to the laws' angles, in radians.
+/// An exponential angle of mean `mean_deg` degrees, clipped to the laws' angles, in radians.
 inline double comsalt_angle(const ComsaltLaws& laws, double mean_deg, Generator& g) {
   const double deg = std::fmin(laws.angle_hi_deg, std::fmax(laws.angle_lo_deg, -mean_deg * std::log(g.uniform())));
   return deg * radians_per_degree;
