@@ -22,10 +22,9 @@ Raw clipped_root_normal(double mu, double sd, double lo, double hi) {
   Raw r{below * std::sqrt(lo) + above * std::sqrt(hi), below * lo + above * hi};
   const double a = std::fmax(lo, mu - 9.0 * sd), b = std::fmin(hi, mu + 9.0 * sd);
   if (a < b) {  // over e = sqrt(x), where the integrand is smooth (sqrt(x) is not at x = 0)
-    constexpr double inv_sqrt_two_pi = 0.3989422804014327;
     integrate(std::sqrt(a), std::sqrt(b), panels, [&](double e, double w) {
       const double z = (e * e - mu) / sd;
-      const double density = w * 2.0 * e * inv_sqrt_two_pi / sd * std::exp(-0.5 * z * z);
+      const double density = w * 2.0 * e * inv_sqrt_2pi / sd * std::exp(-0.5 * z * z);
       r.m1 += density * e;
       r.m2 += density * e * e;
     });

@@ -26,12 +26,11 @@ namespace {
 constexpr int energy_redraws = 16;
 constexpr int ejectum_draws = 64;
 
-/// One event of an impact with validated (fr, theta) and mean ejecta count n_mean on a bed of cohesion
+/// One event of an impact with validated fr > 0, theta and mean ejecta count n_mean on a bed of cohesion
 /// covariate chi, into `sink`.
 template <typename Sink>
 void draw_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
                 Sink& sink) {
-  if (fr == 0.0) return;  // a grain at rest has not hit the bed
   const EventLaws& laws = *model.distributions;
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
   double energy = fr * fr;  // kinetic energy in units of m g d / 2
@@ -105,23 +104,31 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   if (limited) sink.energy_limited();
 }
 
-/// An event of either family into `sink`.
+/// An event of the model's family into `sink`; none for a grain at rest, which has not hit the bed.
 template <typename Sink>
 void draw_any_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
                     Sink& sink) {
+  if (fr == 0.0) return;
   if (model.comsalt) {
-    if (fr > 0.0) detail::draw_comsalt_event(*model.comsalt, fr, n_mean, energy_redraws, g, sink);
+    detail::draw_comsalt_event(*model.comsalt, fr, n_mean, energy_redraws, g, sink);
   } else {
     draw_event(model, chi, fr, theta, n_mean, g, sink);
   }
 }
 
+/// The mean ejecta count of an impact whose families are asked for, after Bed::sample's checks (a
+/// model that samples, valid inputs under the range policy) and Fr > 0.
+double family_count_mean(const Bed& bed, const Model::Impl& model, double fr, double theta) {
+  detail::require_distributions(model);
+  const double n_mean = bed.ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
+  if (fr == 0.0) detail::throw_invalid("Fr", -1, fr, "an impact at rest (Fr = 0) has no splash to draw from");
+  return n_mean;
+}
+
 }  // namespace
 
 EventFamilies Bed::families(double fr, double theta) const {
-  detail::require_distributions(*model_);
-  const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
-  if (fr == 0.0) detail::throw_invalid("Fr", -1, fr, "an impact at rest (Fr = 0) has no splash to draw from");
+  const double n_mean = family_count_mean(*this, *model_, fr, theta);
   if (model_->data.comsalt) {
     throw Error("model '" + model_->data.name + "' draws from COMSALT's families: Bed::comsalt_families gives them");
   }
@@ -144,9 +151,7 @@ EventFamilies Bed::families(double fr, double theta) const {
 }
 
 ComsaltFamilies Bed::comsalt_families(double fr, double theta) const {
-  detail::require_distributions(*model_);
-  const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
-  if (fr == 0.0) detail::throw_invalid("Fr", -1, fr, "an impact at rest (Fr = 0) has no splash to draw from");
+  const double n_mean = family_count_mean(*this, *model_, fr, theta);
   if (!model_->data.comsalt) {
     throw Error("model '" + model_->data.name + "' does not draw from COMSALT's families: Bed::families gives its own");
   }

@@ -16,13 +16,15 @@ struct SinCos {
   double sin, cos;
 };
 
+constexpr double inv_sqrt_2pi = 0.39894228040143267794;  ///< the standard normal's density at 0
+
 /// The standard normal's density phi(z) and cdf Phi(z) at one point (the cdf through erfc, which keeps
 /// its digits for z < 0): the terms a truncation end contributes to a truncated normal's moments.
 struct NormalEnd {
   double density, cdf;
 };
 inline NormalEnd normal_end(double z) {
-  constexpr double inv_sqrt_2pi = 0.39894228040143267794, inv_sqrt2 = 0.70710678118654752440;
+  constexpr double inv_sqrt2 = 0.70710678118654752440;
   return {inv_sqrt_2pi * std::exp(-0.5 * z * z), 0.5 * std::erfc(-z * inv_sqrt2)};
 }
 

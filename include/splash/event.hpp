@@ -2,7 +2,8 @@
 //
 // A Lagrangian saltation code needs, at every impact, whether the grain rebounds, its rebound
 // velocity, and the velocities of the grains it ejects. A model's means (laws.hpp) fix the centres of
-// these distributions; its [distributions] section fixes their shapes:
+// these distributions; its [distributions] section fixes their shapes (this project's families below,
+// or COMSALT's, ComsaltLaws, further down):
 //   - rebound: a Bernoulli draw with logit P a linear predictor (below) of ln Fr, sin(theta) and the
 //     bed's cohesion;
 //   - rebound speed ratio e = |v_out| / |v_in|: normal with the mean of Eq. 8 and sd e_cv times that
@@ -121,7 +122,7 @@ struct SplashEvent {
   std::vector<Velocity> ejecta;  ///< one velocity per ejected grain
   /// The energy bound changed this event: a candidate ejectum that rose was passed over for it, or the
   /// ejecta stopped short (which the rise cut alone does with odds below 1e-11 an ejectum for the
-  /// shipped models).
+  /// shipped models). For COMSALT's families, its summed-speed bound did (ComsaltLaws).
   bool energy_limited = false;
 };
 
@@ -188,7 +189,7 @@ struct EventFamilies {
 /// quantile, mean and variance (distributions.hpp): each before its clip (a draw beyond an end is set
 /// to it, so the clipped family has point masses there), angles in radians.
 struct ComsaltFamilies {
-  double rebound_probability = 0.0;
+  double rebound_probability = 0.0;  ///< p_max (1 - exp(-Fr / fr_scale)), in [0, 1]
   Normal e_squared;              ///< X of e = sqrt(X), before the clip to [e_squared_lo, e_squared_hi]
   double e_squared_lo = 0.0, e_squared_hi = 1.0;
   Exponential rebound_angle;     ///< before the clip to [angle_lo, angle_hi]

@@ -118,19 +118,14 @@ void expect_mean(const Tally& t, const splash::Moment& m, const char* what) {
 /// Checks the sample against the moments at one impact, where the energy bound changed fewer than
 /// 0.1 % of the events (the moments are those of the families before the bound); returns whether it
 /// compared. The energy bound is checked on every event regardless.
-bool check_impact(const splash::Bed& bed, double fr, double theta, std::uint64_t seed) {
+bool check_impact(const splash::Model& model, const splash::Bed& bed, double fr, double theta, std::uint64_t seed) {
   SCOPED_TRACE("Fr = " + std::to_string(fr) + ", theta = " + std::to_string(theta / deg) + " deg");
   constexpr int events = 100000;
   splash::Generator g(seed);
   Tally rebound, e, rebound_angle, rebound_vz, count, speed, angle, vx, vz;
   int limited = 0;
-  bool comsalt = false;  // COMSALT's families have no rise cut
-  try {
-    bed.comsalt_families(fr, theta);
-    comsalt = true;
-  } catch (const splash::Error&) {
-  }
-  const double min_ejecta_vz = comsalt ? 0.0 : bed.families(fr, theta).min_ejecta_vz;
+  // COMSALT's families have no rise cut.
+  const double min_ejecta_vz = model.event_laws() ? bed.families(fr, theta).min_ejecta_vz : 0.0;
   for (int i = 0; i < events; ++i) {
     const splash::SplashEvent ev = bed.sample(fr, theta, g);
     limited += ev.energy_limited;
@@ -183,12 +178,12 @@ TEST(Event, SampleMeansConvergeToTheMomentsForEveryModelWithDistributions) {
     // more than 0.1 % of the events up to Fr ~ 400, where its count of 0.02 Fr exponentials still
     // reaches 2.5 times its mean sum: its families are compared beyond.
     const double fast = model.comsalt_laws() ? 600.0 : 120.0;
-    int compared = check_impact(bed, 40.0, 12.0 * deg, 11);
-    compared += check_impact(bed, 60.0, 40.0 * deg, 12);
-    compared += check_impact(bed, fast, 90.0 * deg, 13);
+    int compared = check_impact(model, bed, 40.0, 12.0 * deg, 11);
+    compared += check_impact(model, bed, 60.0, 40.0 * deg, 12);
+    compared += check_impact(model, bed, fast, 90.0 * deg, 13);
     EXPECT_GE(compared, 1) << "the energy bound changed more than 0.1 % of the events at every impact";
     if (model.cohesion_law()) {  // a wet bed moves the centres (the cohesion covariate, or COMSALT's g_eff)
-      EXPECT_TRUE(check_impact(model.bed(3.0, 0.01), fast, 60.0 * deg, 14)) << "energy bound binding on the wet bed";
+      EXPECT_TRUE(check_impact(model, model.bed(3.0, 0.01), fast, 60.0 * deg, 14)) << "energy bound binding on the wet bed";
     }
   }
 }
