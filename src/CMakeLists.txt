@@ -33,6 +33,7 @@ add_library(splash_objects OBJECT
   ejecta_draws.cpp
   moments.cpp
   comsalt_moments.cpp
+  comsalt_bound.cpp
   units.cpp
   model_file.cpp
   model.cpp

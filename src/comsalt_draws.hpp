@@ -27,10 +27,10 @@ inline double comsalt_angle(const ComsaltLaws& laws, double mean_deg, Generator&
 /// One COMSALT event of an impact with validated fr > 0 and mean ejecta count n_mean, into `sink`.
 /// COMSALT's bound: the speeds of the rebound and the ejecta sum to at most the impact's, which bounds
 /// their energy too (sum v_i^2 <= (sum v_i)^2 <= fr^2 (1 - e)^2 <= fr^2 (1 - e^2)). An ejectum whose
-/// speed exceeds what is left is drawn again, at most `redraws` times, and then the event ejects no
+/// speed exceeds what is left is drawn again, at most energy_redraws times, and then the event ejects no
 /// more grains (COMSALT instead shrinks every ejectum's uniform together until all fit).
 template <typename Sink>
-void draw_comsalt_event(const ComsaltLaws& laws, double fr, double n_mean, int redraws, Generator& g, Sink& sink) {
+void draw_comsalt_event(const ComsaltLaws& laws, double fr, double n_mean, Generator& g, Sink& sink) {
   double e = 0.0;  // COMSALT's alpha_R, 0 without a rebound
   if (g.uniform() < comsalt_rebound_probability(laws, fr)) {
     const double x = laws.e_squared_mean + laws.e_squared_sd * standard_normal(g);
@@ -46,7 +46,7 @@ void draw_comsalt_event(const ComsaltLaws& laws, double fr, double n_mean, int r
   for (double k = 0.0; k < n; k += 1.0) {
     int misses = 0;
     double speed = -speed_mean * std::log(g.uniform());
-    while (speed > speed_left && misses < redraws) {
+    while (speed > speed_left && misses < energy_redraws) {
       ++misses;
       speed = -speed_mean * std::log(g.uniform());
     }

@@ -1,6 +1,8 @@
-// Moments of the COMSALT splash (ComsaltLaws, event.hpp) at one impact: closed forms for the count and
-// the ejection speeds, Gauss-Legendre quadrature (rise_cut.hpp's integrate) for e = sqrt(X) and for the
-// angles' clipped exponentials, whose clips put point masses at their ends.
+// Moments of the COMSALT splash (ComsaltLaws, event.hpp) at one impact, as its sampler draws it: the
+// ejecta under its summed-speed bound (comsalt_bound.hpp), Gauss-Legendre quadrature (rise_cut.hpp's
+// integrate) for e = sqrt(X) and for the angles' clipped exponentials, whose clips put point masses at
+// their ends.
+#include "comsalt_bound.hpp"
 #include "comsalt_draws.hpp"
 #include "event_laws.hpp"
 #include "impact_raw.hpp"
@@ -60,24 +62,32 @@ ImpactRaw comsalt_impact_raw(const ComsaltLaws& laws, double fr, double n_mean) 
   r.rebound_vx = {fr * r.e.m1 * r.rebound_angle.cos.m1, fr * fr * r.e.m2 * r.rebound_angle.cos.m2};
   r.rebound_vz = {fr * r.e.m1 * r.rebound_angle.sin.m1, fr * fr * r.e.m2 * r.rebound_angle.sin.m2};
 
-  // The count is floor(N) + 1 with the probability of N's fractional part f, else floor(N).
+  // The count N is floor(N) + 1 with the probability of its fractional part f, else floor(N), and the
+  // ejecta launched of those under the bound. Each speed is exponential with mean s (1 - e), e = 0
+  // without a rebound, and the speed left Fr (1 - e): in units of s (1 - e) the budget Fr / s, and the
+  // ejecta (count and speeds over the mean) are independent of e. So E[sum v] = s E[1 - e] E[sum x],
+  // E[sum v^2] = s^2 E[(1 - e)^2] E[sum x^2].
   const double whole = std::floor(n_mean), f = n_mean - whole;
-  r.count = {n_mean, whole * whole + f * (2.0 * whole + 1.0)};
-  r.count_mean = n_mean;
-
-  // Each ejectum's speed is exponential with mean s (1 - e), e = 0 without a rebound, whatever the
-  // count: E[v] = s (1 - p E[e]), E[v^2] = 2 s^2 E[(1 - e)^2].
   const double s = laws.ejection_speed_scale;
+  const auto [down, up] = bounded_ejecta(fr / s, static_cast<int>(whole), energy_redraws);
+  auto mix = [f](double a, double b) { return (1.0 - f) * a + f * b; };
+  const double count = mix(down.count, up.count);
+  r.count = {count, mix(down.count_squared, up.count_squared)};
+  r.count_mean = count;
+  const double one_minus_e = p * (1.0 - r.e.m1) + (1.0 - p);
   const double one_minus_e2 = p * (1.0 - 2.0 * r.e.m1 + r.e.m2) + (1.0 - p);
-  r.speed = {s * (1.0 - p * r.e.m1), 2.0 * s * s * one_minus_e2};
+  // Per ejectum: the sums over the ejecta's mean number (0 when none can launch).
+  const double per = count > 0.0 ? 1.0 / count : 0.0;
+  r.speed = {s * one_minus_e * mix(down.speed_sum, up.speed_sum) * per,
+             s * s * one_minus_e2 * mix(down.speed_square_sum, up.speed_square_sum) * per};
   r.ejection_angle = clipped_exponential_angle(laws.ejection_angle_mean_deg * radians_per_degree,
                                                laws.angle_lo_deg * radians_per_degree, laws.angle_hi_deg * radians_per_degree);
   r.ejection_vx = {r.speed.m1 * r.ejection_angle.cos.m1, r.speed.m2 * r.ejection_angle.cos.m2};
   r.ejection_vz = {r.speed.m1 * r.ejection_angle.sin.m1, r.speed.m2 * r.ejection_angle.sin.m2};
 
-  r.energy_out = p * fr * fr * r.e.m2 + n_mean * r.speed.m2;
-  r.momentum_out_x = p * r.rebound_vx.m1 + n_mean * r.ejection_vx.m1;
-  r.momentum_out_z = p * r.rebound_vz.m1 + n_mean * r.ejection_vz.m1;
+  r.energy_out = p * fr * fr * r.e.m2 + count * r.speed.m2;
+  r.momentum_out_x = p * r.rebound_vx.m1 + count * r.ejection_vx.m1;
+  r.momentum_out_z = p * r.rebound_vz.m1 + count * r.ejection_vz.m1;
   return r;
 }
 

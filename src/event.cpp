@@ -18,12 +18,11 @@
 namespace splash {
 namespace {
 
-/// How many candidates an ejectum may take that rise but would exceed the energy left, and how many
-/// in all, those that do not rise included (EventLaws::ejecta_rise): wherever dem2d-dry ejects, at
-/// least 35 % of its candidates rise (near its threshold at 10 deg; 47 % at the benchmark's impact), so
-/// 64 miss together with odds of 1.1e-12 at worst (Event.TheRiseCutsRedrawsRarelyRunOut holds every
-/// shipped model below 1e-11).
-constexpr int energy_redraws = 16;
+/// How many candidates an ejectum may take in all, those that do not rise included
+/// (EventLaws::ejecta_rise; of those that rise, detail::energy_redraws may exceed the energy left):
+/// wherever dem2d-dry ejects, at least 35 % of its candidates rise (near its threshold at 10 deg; 47 %
+/// at the benchmark's impact), so 64 miss together with odds of 1.1e-12 at worst
+/// (Event.TheRiseCutsRedrawsRarelyRunOut holds every shipped model below 1e-11).
 constexpr int ejectum_draws = 64;
 
 /// One event of an impact with validated fr > 0, theta and mean ejecta count n_mean on a bed of cohesion
@@ -69,7 +68,7 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   bool limited = false;
   for (double k = 0.0; k < n; k += 1.0) {
     bool drawn = false;
-    for (int attempts = 0, energy_misses = 0; attempts < ejectum_draws && energy_misses < energy_redraws;) {
+    for (int attempts = 0, energy_misses = 0; attempts < ejectum_draws && energy_misses < detail::energy_redraws;) {
       if (next == detail::EjectaCandidates::lanes) {
         detail::draw_ejecta_candidates(parent, g, candidates);
         next = 0;
@@ -110,7 +109,7 @@ void draw_any_event(const detail::ModelData& model, double chi, double fr, doubl
                     Sink& sink) {
   if (fr == 0.0) return;
   if (model.comsalt) {
-    detail::draw_comsalt_event(*model.comsalt, fr, n_mean, energy_redraws, g, sink);
+    detail::draw_comsalt_event(*model.comsalt, fr, n_mean, g, sink);
   } else {
     draw_event(model, chi, fr, theta, n_mean, g, sink);
   }

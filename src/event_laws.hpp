@@ -13,6 +13,11 @@ namespace splash::detail {
 
 constexpr double radians_per_degree = half_pi / 90.0;
 
+/// How many times the sampler draws again an ejectum that would exceed what the impact left (the
+/// energy, or COMSALT's summed speeds) before the event ejects no more: COMSALT's moments follow it
+/// (comsalt_bound.hpp), since its bound binds at every saltation speed.
+constexpr int energy_redraws = 16;
+
 /// E[X^k], k = 1..4, of a normal(mu, sigma) truncated to [lo, hi] (sigma > 0, lo < hi, both finite),
 /// by the recurrence m_k = mu m_(k-1) + (k-1) sigma^2 m_(k-2) + sigma (lo^(k-1) phi(a) - hi^(k-1) phi(b)) / Z
 /// (a, b the standardised ends, Z their mass). Closed forms on erfc and exp: the sampler needs m2 at

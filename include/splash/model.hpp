@@ -177,7 +177,9 @@ class SPLASH_API Bed {
   /// The COMSALT families of one impact (Fr > 0); throws Error for a model with other families.
   ComsaltFamilies comsalt_families(double fr, double theta) const;
   /// Means and variances of the event of one impact (EventMoments), from the families' closed forms
-  /// and Boost.Math quadrature. Same checks and errors as sample().
+  /// and Boost.Math quadrature: before the energy bound, which changes few events (docs/distributions.md),
+  /// except for COMSALT's families, whose moments follow its summed-speed bound. Same checks and errors
+  /// as sample().
   EventMoments moments(double fr, double theta) const;
   /// The same averaged over impacts at angle theta whose Froude numbers follow `fr` (rebound moments
   /// weighted by the rebound probability, ejecta moments by the ejecta count: per rebound and per

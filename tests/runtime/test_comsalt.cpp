@@ -41,6 +41,29 @@ double angle_expectation(double mean_deg, F&& f) {
 double identity(double x) { return x; }
 double square(double x) { return x * x; }
 
+/// COMSALT's bound (docs/distributions.md) in units of an ejectum's mean speed, from its rule alone:
+/// with l the speed left, a draw fits with probability 1 - exp(-l), so the ejectum launched, the
+/// first of at most 17 draws that fits, has the density w(l) exp(-x) on [0, l], w(l) = sum over
+/// j <= 16 of exp(-j l) (j missed first); the event starts with `budget` = Fr / 20 left.
+struct Bound {
+  double budget;
+  static double w(double l) {
+    double sum = 0.0;
+    for (int j = 0; j <= 16; ++j) sum += std::exp(-j * l);
+    return sum;
+  }
+  /// E[x^j] of the ejectum launched with l left, launching or not counting 0.
+  double m(int j, double l) const {
+    return w(l) * family_checks::integrate([j](double x) { return std::pow(x, j) * std::exp(-x); }, 0.0, l);
+  }
+  /// The integral of w(budget - s) over s in [0, u].
+  double w_integral(double u) const {
+    double sum = u;
+    for (int j = 1; j <= 16; ++j) sum += (std::exp(-j * (budget - u)) - std::exp(-j * budget)) / j;
+    return sum;
+  }
+};
+
 TEST(Comsalt, ItsMeansLawsAreThoseOfItsFamilies) {
   // Kok and Renno (2009): N_ej = a v / sqrt(g_eff d) = 0.02 Fr sqrt(g / g_eff), no threshold, at any
   // impact angle, and g_eff = g (1 + Co) (Kok 2010's 6 beta / (pi rho_p d^2) = Co g); the mean
@@ -85,19 +108,54 @@ TEST(Comsalt, MomentsAreTheIntegralsOfTheClippedFamilies) {
   }
   EXPECT_NEAR(m.rebound_angle.mean / deg, 39.5568, 1e-4);
   EXPECT_NEAR(m.ejection_angle.mean / deg, 48.6161, 1e-4);
-  // The count 0.746 is 0 or 1: variance f (1 - f).
+  // The count 0.746 is 0 or 1, and the one ejectum launches unless all 17 draws exceed the speed
+  // left: E[K] = E[K^2] = f m_0. Its speed over 20 (1 - e) has the moments m_1 / m_0, m_2 / m_0, and
+  // 20 (1 - e) is independent of them, e = 0 without a rebound.
   const double n = 0.02 * fr, f = n - std::floor(n);
-  EXPECT_NEAR(m.ejecta_count.mean, n, 1e-12);
-  EXPECT_NEAR(m.ejecta_count.variance, f * (1.0 - f), 1e-12);
-  // Speeds exponential with mean 20 (1 - e), e = 0 without a rebound: E[v] = 20 (1 - p E[e]) and
-  // E[v^2] = 2 x 20^2 E[(1 - e)^2].
-  const double v1 = 20.0 * (1.0 - p * e1), v2 = 800.0 * (p * (1.0 - 2.0 * e1 + e2) + (1.0 - p));
+  const Bound bound{fr / 20.0};
+  const double launched = f * bound.m(0, bound.budget);
+  EXPECT_NEAR(m.ejecta_count.mean, launched, 1e-12);
+  EXPECT_NEAR(m.ejecta_count.variance, launched * (1.0 - launched), 1e-12);
+  const double x1 = bound.m(1, bound.budget) / bound.m(0, bound.budget), x2 = bound.m(2, bound.budget) / bound.m(0, bound.budget);
+  const double v1 = 20.0 * (1.0 - p * e1) * x1, v2 = 400.0 * (p * (1.0 - 2.0 * e1 + e2) + (1.0 - p)) * x2;
   EXPECT_NEAR(m.ejection_speed.mean, v1, 1e-10);
   EXPECT_NEAR(m.ejection_speed.variance, v2 - v1 * v1, 1e-9);
+  EXPECT_LT(m.ejection_speed.mean, 0.7 * 20.0 * (1.0 - p * e1)) << "the bound must lower the speed here";
   const double cos1 = angle_expectation(50.0, [](double a) { return std::cos(a); });
   EXPECT_NEAR(m.ejection_vx.mean, v1 * cos1, 1e-10);
-  EXPECT_NEAR(m.ejecta_vz_flux, n * m.ejection_vz.mean, 1e-12);
-  EXPECT_NEAR(m.energy_ratio, (p * fr * fr * e2 + n * v2) / (fr * fr), 1e-12);
+  EXPECT_NEAR(m.ejecta_vz_flux, launched * m.ejection_vz.mean, 1e-12);
+  EXPECT_NEAR(m.energy_ratio, (p * fr * fr * e2 + launched * v2) / (fr * fr), 1e-12);
+}
+
+TEST(Comsalt, MomentsFollowTheBoundOverSeveralEjecta) {
+  // At Fr = 125 the count is 2 or 3 (N = 2.5) and the budget 6.25 mean speeds: the ejecta's sums over
+  // the states after one and two launches, p_1(u) = w(b) exp(-u) and p_2(u) = w(b) exp(-u) W(u),
+  // W(u) = integral_0^u w(b - s) ds (Bound).
+  const double fr = 125.0;
+  const Bound bound{fr / 20.0};
+  const double b = bound.budget;
+  double sums[3][3];  // [k-th ejectum][E[1], E[x], E[x^2] of it, with K >= k]
+  for (int j = 0; j < 3; ++j) {
+    sums[0][j] = bound.m(j, b);
+    sums[1][j] = family_checks::integrate([&](double u) { return Bound::w(b) * std::exp(-u) * bound.m(j, b - u); }, 0.0, b);
+    sums[2][j] = family_checks::integrate([&](double u) { return Bound::w(b) * std::exp(-u) * bound.w_integral(u) * bound.m(j, b - u); }, 0.0, b);
+  }
+  auto upto = [&](int n, int j) { return sums[0][j] + sums[1][j] + (n == 3 ? sums[2][j] : 0.0); };
+  auto squares = [&](int n) { return sums[0][0] + 3.0 * sums[1][0] + (n == 3 ? 5.0 * sums[2][0] : 0.0); };
+  const double count = 0.5 * (upto(2, 0) + upto(3, 0)), count2 = 0.5 * (squares(2) + squares(3));
+  const double x1 = 0.5 * (upto(2, 1) + upto(3, 1)) / count, x2 = 0.5 * (upto(2, 2) + upto(3, 2)) / count;
+
+  const splash::Bed bed = comsalt().bed(0.0, 0.0);
+  const splash::EventMoments m = bed.moments(fr, 40.0 * deg);
+  const double p = bed.comsalt_families(fr, 0.3).rebound_probability;
+  const double e1 = alpha_r_expectation(identity), e2 = alpha_r_expectation(square);
+  const double v1 = 20.0 * (1.0 - p * e1) * x1, v2 = 400.0 * (p * (1.0 - 2.0 * e1 + e2) + (1.0 - p)) * x2;
+  EXPECT_NEAR(m.ejecta_count.mean, count, 1e-10);
+  EXPECT_NEAR(m.ejecta_count.variance, count2 - count * count, 1e-10);
+  EXPECT_LT(m.ejecta_count.mean, 2.5) << "some events must stop before their count";
+  EXPECT_NEAR(m.ejection_speed.mean, v1, 1e-9);
+  EXPECT_NEAR(m.ejection_speed.variance, v2 - v1 * v1, 1e-8);
+  EXPECT_NEAR(m.energy_ratio, (p * fr * fr * e2 + count * v2) / (fr * fr), 1e-12);
 }
 
 TEST(Comsalt, SampledEventsFollowItsRules) {

@@ -4,7 +4,8 @@
 // own variances), so do the variances (standard errors from the sample's fourth moment), and no event
 // carries more energy than its impact brought. The moments are those of the families before the energy
 // bound, so they are compared where the bound changed fewer than 0.1 % of the events (the event says
-// when it did; docs/distributions.md gives how often per model).
+// when it did; docs/distributions.md gives how often per model), except COMSALT's, whose moments
+// follow its bound, which binds at every saltation speed.
 #include <splash/model.hpp>
 
 #include "family_checks.hpp"
@@ -116,8 +117,8 @@ void expect_mean(const Tally& t, const splash::Moment& m, const char* what) {
 }
 
 /// Checks the sample against the moments at one impact, where the energy bound changed fewer than
-/// 0.1 % of the events (the moments are those of the families before the bound); returns whether it
-/// compared. The energy bound is checked on every event regardless.
+/// 0.1 % of the events or the moments follow the bound (COMSALT's); returns whether it compared. The
+/// energy bound is checked on every event regardless.
 bool check_impact(const splash::Model& model, const splash::Bed& bed, double fr, double theta, std::uint64_t seed) {
   SCOPED_TRACE("Fr = " + std::to_string(fr) + ", theta = " + std::to_string(theta / deg) + " deg");
   constexpr int events = 100000;
@@ -149,7 +150,7 @@ bool check_impact(const splash::Model& model, const splash::Bed& bed, double fr,
     }
     EXPECT_LE(energy, fr * fr * (1.0 + 1e-12)) << "event " << i << " carries more energy than the impact";
   }
-  if (limited > events / 1000) return false;
+  if (!model.comsalt_laws() && limited > events / 1000) return false;
   const splash::EventMoments m = bed.moments(fr, theta);
   const double p = m.rebound_probability;
   expect_mean(rebound, {p, p * (1.0 - p)}, "rebound probability");
@@ -174,16 +175,15 @@ TEST(Event, SampleMeansConvergeToTheMomentsForEveryModelWithDistributions) {
   for (const auto& model : models) {
     SCOPED_TRACE(model.name());
     const splash::Bed bed = model.bed(0.0, 0.0);
-    // COMSALT's bound (its ejecta's speeds summed within the impact's, docs/distributions.md) binds in
-    // more than 0.1 % of the events up to Fr ~ 400, where its count of 0.02 Fr exponentials still
-    // reaches 2.5 times its mean sum: its families are compared beyond.
-    const double fast = model.comsalt_laws() ? 600.0 : 120.0;
     int compared = check_impact(model, bed, 40.0, 12.0 * deg, 11);
     compared += check_impact(model, bed, 60.0, 40.0 * deg, 12);
-    compared += check_impact(model, bed, fast, 90.0 * deg, 13);
+    compared += check_impact(model, bed, 120.0, 90.0 * deg, 13);
     EXPECT_GE(compared, 1) << "the energy bound changed more than 0.1 % of the events at every impact";
+    if (model.comsalt_laws()) {  // its bound binds in 12 % of the events at Fr = 10 (docs/distributions.md)
+      EXPECT_TRUE(check_impact(model, bed, 10.0, 30.0 * deg, 15));
+    }
     if (model.cohesion_law()) {  // a wet bed moves the centres (the cohesion covariate, or COMSALT's g_eff)
-      EXPECT_TRUE(check_impact(model, model.bed(3.0, 0.01), fast, 60.0 * deg, 14)) << "energy bound binding on the wet bed";
+      EXPECT_TRUE(check_impact(model, model.bed(3.0, 0.01), 120.0, 60.0 * deg, 14)) << "energy bound binding on the wet bed";
     }
   }
 }
