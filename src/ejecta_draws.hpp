@@ -21,15 +21,19 @@ struct EjectaParent {
   double z_cut, min_vz;
 };
 
-/// Eight candidates in the order they were drawn; `rising` has bit l set when candidate l rises.
+/// Up to eight candidates in the order they were drawn: `count` of them, and `rising` has bit l set
+/// when candidate l rises.
 struct EjectaCandidates {
   static constexpr int lanes = 8;
   double speed_squared[lanes], vx[lanes], vz[lanes];
+  int count;
   unsigned rising;
 };
 
-/// Draws the next eight candidates from g (the same draws for the same generator state everywhere).
-void draw_ejecta_candidates(const EjectaParent& parent, Generator& g, EjectaCandidates& out);
+/// Draws the next `count` candidates (1 to 8) from g, the same draws for the same generator state
+/// everywhere. Where every candidate rises (no cut), an event needs as many as it has ejecta left, and
+/// drawing only those saves the rest of a block's draws.
+void draw_ejecta_candidates(const EjectaParent& parent, int count, Generator& g, EjectaCandidates& out);
 
 }  // namespace splash::detail
 

@@ -39,7 +39,7 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
     const double z = c.e_sd > 0.0 ? (e - c.e_mean) / c.e_sd : 0.0;  // e's standardised parent normal
     const double rho = laws.e_angle_correlation;
     const double angle = detail::truncated_normal(c.rebound_angle + rho * c.rebound_angle_sd * z,
-                                                  c.rebound_angle_sd * std::sqrt(1.0 - rho * rho), 0.0, detail::pi_hi, g);
+                                                  c.rebound_angle_sd * model.rebound_angle_sd_given_e, 0.0, detail::pi_hi, g);
     const double speed = e * fr;
     const detail::SinCos direction = detail::sincos_half_turn(angle);
     sink.rebound(e, speed * direction.cos, speed * direction.sin);
@@ -60,24 +60,29 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
                                     laws.ln_speed_sd,
                                     c.ejection_angle,
                                     rho * c.ejection_angle_sd,
-                                    c.ejection_angle_sd * std::sqrt(1.0 - rho * rho),
+                                    c.ejection_angle_sd * model.ejection_angle_sd_given_speed,
                                     (model.ln_min_ejecta_vz - c.ln_speed) * model.inv_ln_speed_sd,
                                     model.min_ejecta_vz};
+  constexpr int lanes = detail::EjectaCandidates::lanes;
+  const bool cut = model.min_ejecta_vz > 0.0;
   detail::EjectaCandidates candidates;
-  int next = detail::EjectaCandidates::lanes;  // the first candidate not yet taken
+  candidates.count = 0;
+  int next = 0;  // the first candidate not yet taken
   bool limited = false;
   for (double k = 0.0; k < n; k += 1.0) {
     bool drawn = false;
     for (int attempts = 0, energy_misses = 0; attempts < ejectum_draws && energy_misses < detail::energy_redraws;) {
-      if (next == detail::EjectaCandidates::lanes) {
-        detail::draw_ejecta_candidates(parent, g, candidates);
+      if (next == candidates.count) {
+        // With a cut about half the candidates rise: a whole block. Without, as many as are left to eject.
+        const int count = cut || n - k >= lanes ? lanes : static_cast<int>(n - k);
+        detail::draw_ejecta_candidates(parent, count, g, candidates);
         next = 0;
       }
       // Straight to the next candidate that rises: no branch on each refused one.
       const unsigned rising = candidates.rising >> next;
       if (rising == 0) {
-        attempts += detail::EjectaCandidates::lanes - next;
-        next = detail::EjectaCandidates::lanes;
+        attempts += candidates.count - next;
+        next = candidates.count;
         continue;
       }
       const int skipped = std::countr_zero(rising);

@@ -339,6 +339,9 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
     data.min_ejecta_vz = std::sqrt(2.0 * data.distributions->ejecta_rise);
     data.ln_min_ejecta_vz = std::log(data.min_ejecta_vz);
     data.inv_ln_speed_sd = 1.0 / data.distributions->ln_speed_sd;
+    const double rho_e = data.distributions->e_angle_correlation, rho_v = data.distributions->speed_angle_correlation;
+    data.rebound_angle_sd_given_e = std::sqrt(1.0 - rho_e * rho_e);
+    data.ejection_angle_sd_given_speed = std::sqrt(1.0 - rho_v * rho_v);
     if (data.distributions->count == CountFamily::negative_binomial) {
       data.count_gamma = gamma_shape(data.distributions->count_shape);
       data.inv_count_shape = 1.0 / data.distributions->count_shape;

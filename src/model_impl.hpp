@@ -44,6 +44,9 @@ struct ModelData {
   GammaShape count_gamma{};      ///< gamma_shape(count_shape), negative binomial only
   double inv_count_shape = 0.0;  ///< 1 / count_shape (negative binomial)
   double inv_ln_speed_sd = 0.0;  ///< 1 / ln_speed_sd
+  /// sqrt(1 - rho^2) of e_angle_correlation and of speed_angle_correlation: by how much an angle's sd
+  /// shrinks given e or the ln speed.
+  double rebound_angle_sd_given_e = 1.0, ejection_angle_sd_given_speed = 1.0;
   std::vector<std::pair<std::string, double>> uncertainties;  ///< key path -> standard error
 };
 
