@@ -57,8 +57,8 @@ const PanelRule& panel_rule() {
   return rule;
 }
 
-// Panels of half a mean speed: w's steepest term exp(-R l), R = 16, varies by e^4 over one, where 20
-// nodes interpolate it to some 1e-13 (doubling the panels moves the shipped model's moments by less).
+// Panels of half a mean speed: w's steepest term exp(-R l), R = 16, varies by e^8 over one. Panels
+// eight times shorter move no sum by more than 1.4e-14 (budgets 0.05 to 30, up to 6 ejecta).
 constexpr double panel_length = 0.5;
 
 }  // namespace

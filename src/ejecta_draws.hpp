@@ -1,4 +1,4 @@
-// The ejecta's candidates, drawn eight side by side (event.cpp keeps or refuses them in order).
+// The ejecta's candidates, drawn up to eight side by side (event.cpp keeps or refuses them in order).
 // One at a time, each ejectum was a chain of dependent steps (a normal, an exp, a second normal, a
 // direction) broken by a branch that the rise cut takes either way about as often: that chain and its
 // mispredictions were most of an event's cost (docs/performance.md). Side by side, the arithmetic of
