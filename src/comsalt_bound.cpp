@@ -70,8 +70,8 @@ std::array<BoundedEjecta, 2> bounded_ejecta(double budget, int n, int redraws) {
   struct Terms {
     double m0, m1, m2;
   };
-  auto terms = [&](double l) {
-    const double w = w_of(l), q = std::exp(-l);
+  auto terms = [r1](double l, double w) {  // m_0, m_1, m_2 at l, with w = w(l)
+    const double q = std::exp(-l);
     return Terms{-std::expm1(-r1 * l), w * (-std::expm1(-l) - l * q), w * (-2.0 * std::expm1(-l) - (2.0 * l + l * l) * q)};
   };
 
@@ -89,7 +89,8 @@ std::array<BoundedEjecta, 2> bounded_ejecta(double budget, int n, int redraws) {
   };
   store(0);
   if (!(budget > 0.0)) return out;  // nothing fits: the first draw stops the event
-  add_step(1, terms(budget));       // from p_0, all at u = 0
+  const double w_budget = w_of(budget);
+  add_step(1, terms(budget, w_budget));  // from p_0, all at u = 0
   store(1);
   if (n + 1 < 2) return out;
 
@@ -100,28 +101,33 @@ std::array<BoundedEjecta, 2> bounded_ejecta(double budget, int n, int redraws) {
   const int panels = std::max(1, static_cast<int>(std::ceil(reach / panel_length)));
   const double h = reach / panels, half = 0.5 * h;
   const int size = panels * nodes;
-  // At each node: the step's factors, the weights of the functionals, and the density p_k.
-  std::vector<double> grow(size), decay(size), weight(size), p(size), next(size);
+  double growth[nodes], decay[nodes];  // exp(+-(u - the panel's start)) at a panel's nodes
+  for (int j = 0; j < nodes; ++j) {
+    const double local = half * (rule.t[j] + 1.0);
+    growth[j] = std::exp(local);
+    decay[j] = std::exp(-local);
+  }
+  // At each node: the step's factor, the functionals' integrands times the node's weight, the density p_k.
+  std::vector<double> grow(size), p(size), next(size);
   std::vector<Terms> at(size);
   for (int q = 0; q < panels; ++q) {
     for (int j = 0; j < nodes; ++j) {
-      const double local = half * (rule.t[j] + 1.0);  // u - (start of the panel)
-      const double u = q * h + local;
+      const double u = q * h + half * (rule.t[j] + 1.0), l = budget - u, w = w_of(l);
       const int i = q * nodes + j;
-      grow[i] = std::exp(local) * w_of(budget - u);
-      decay[i] = std::exp(-local);
-      weight[i] = half * rule.w[j];
-      at[i] = terms(budget - u);
-      p[i] = w_of(budget) * std::exp(-u);  // p_1
+      grow[i] = growth[j] * w;
+      const Terms m = terms(l, w);
+      const double weight = half * rule.w[j];
+      at[i] = {weight * m.m0, weight * m.m1, weight * m.m2};
+      p[i] = w_budget * std::exp(-u);  // p_1
     }
   }
   const double panel_decay = std::exp(-h);
   for (int k = 2; k <= n + 1; ++k) {
     Terms t{0.0, 0.0, 0.0};
     for (int i = 0; i < size; ++i) {
-      t.m0 += weight[i] * p[i] * at[i].m0;
-      t.m1 += weight[i] * p[i] * at[i].m1;
-      t.m2 += weight[i] * p[i] * at[i].m2;
+      t.m0 += p[i] * at[i].m0;
+      t.m1 += p[i] * at[i].m1;
+      t.m2 += p[i] * at[i].m2;
     }
     add_step(k, t);
     store(k);
@@ -138,7 +144,7 @@ std::array<BoundedEjecta, 2> bounded_ejecta(double budget, int n, int redraws) {
       for (int i = 0; i < nodes; ++i) {
         double partial = 0.0;
         for (int j = 0; j < nodes; ++j) partial += rule.partial[i][j] * g[j];
-        next[first + i] = decay[first + i] * (start + half * partial);
+        next[first + i] = decay[i] * (start + half * partial);
       }
       start = panel_decay * (start + half * whole);
     }

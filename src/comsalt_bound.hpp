@@ -1,6 +1,6 @@
 // COMSALT's summed-speed bound (comsalt_draws.hpp) in the moments: what the ejecta of an event launch
 // when each must fit in the speed the impact has left, exactly rather than the families before the
-// bound, which overstate the ejection speed five times at Fr = 10 (docs/distributions.md).
+// bound, whose ejection speed is 4.4 times the sampled at Fr = 10 (docs/distributions.md).
 #ifndef SPLASH_SRC_COMSALT_BOUND_HPP
 #define SPLASH_SRC_COMSALT_BOUND_HPP
 

@@ -14,8 +14,8 @@ namespace splash::detail {
 namespace {
 
 // 20-node panels over the clipped ranges: e's normal and the angles' exponentials are smooth there, so
-// that two panels reach the accuracy of the other families' moments (the test's Simpson reference
-// agrees to 1e-10).
+// that two panels reach the accuracy of the other families' moments (Comsalt.MomentsAreTheIntegrals...
+// holds them to 1e-12 of tanh-sinh integrals).
 constexpr int panels = 2;
 
 /// E[sqrt(X)], E[X] of X ~ normal(mu, sd) clipped to [lo, hi]: e's first two raw moments.

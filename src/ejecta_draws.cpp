@@ -23,8 +23,8 @@ constexpr int normals = 2 * lanes;  // a speed's and an angle's for each candida
 
 /// Bit l set where flags[l] (0 or 1) is: the lanes that leave the vector path, visited by their set
 /// bits (a branch on each lane's flag is mispredicted as often as the flag is set). A sum of 64-bit
-/// shifts: an OR of 32-bit ones took GCC a longer chain of shuffles (whole events x 1.02 to 1.04
-/// slower, docs/performance.md).
+/// shifts: with an OR of 32-bit ones whole events were slower (x 1.04 dry, x 1.05 wet, eight paired
+/// runs, docs/performance.md).
 unsigned mask_of(const std::int64_t* flags, int n) {
   std::uint64_t mask = 0;
   for (int l = 0; l < n; ++l) mask += static_cast<std::uint64_t>(flags[l]) << l;

@@ -39,8 +39,8 @@ struct ModelData {
   NormalEnd e_floor;
   double min_ejecta_vz = 0.0;  ///< sqrt(2 ejecta_rise) of the distributions (EventLaws), sqrt(g d)
   double ln_min_ejecta_vz = -HUGE_VAL;  ///< its logarithm (-infinity without a cut)
-  // Per-model constants of the event sampler, so that an event divides less (the divisions were a
-  // chain of some ten per event): the count's gamma, and reciprocals.
+  // Per-model constants of the event sampler, so that an event divides and takes square roots less (the
+  // divisions were a chain of some ten per event): the count's gamma, reciprocals, sqrt(1 - rho^2).
   GammaShape count_gamma{};      ///< gamma_shape(count_shape), negative binomial only
   double inv_count_shape = 0.0;  ///< 1 / count_shape (negative binomial)
   double inv_ln_speed_sd = 0.0;  ///< 1 / ln_speed_sd
