@@ -35,6 +35,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(src)
+add_subdirectory(calibration/results)
 add_subdirectory(calibration/dem)
 add_subdirectory(calibration/protocol)
 add_subdirectory(calibration/campaign)
@@ -47,3 +48,4 @@ if(SPLASH_BUILD_TESTS)
 endif()
 
 include(SplashInstall)
+include(SplashBoundaries)

@@ -46,6 +46,7 @@ target_include_directories(splash_objects
     "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
   PRIVATE
     "${CMAKE_CURRENT_SOURCE_DIR}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/internal"
     ${Boost_INCLUDE_DIRS}
     "${SPLASH_TOMLPP_INCLUDE_DIR}")
 target_compile_definitions(splash_objects PRIVATE SPLASH_BUILDING_SHARED)
@@ -75,6 +76,19 @@ foreach(kind IN ITEMS shared static)
   add_library(splash::${target} ALIAS ${target})
 endforeach()
 
+# ---- the internal interface ------------------------------------------------------------------------
+# What the CLIs, the calibration and the tests may use of the library's internals: the headers in
+# src/internal/ and nothing else of src/. The toml++ reader is compiled header-only wherever it is
+# included. Its users link splash_static (or the shared library, for header-only helpers).
+add_library(splash_internal INTERFACE)
+target_include_directories(splash_internal INTERFACE
+  "${CMAKE_CURRENT_SOURCE_DIR}/internal"
+  "${PROJECT_SOURCE_DIR}/include"
+  "${PROJECT_BINARY_DIR}/include"
+  ${Boost_INCLUDE_DIRS}
+  "${SPLASH_TOMLPP_INCLUDE_DIR}")
+add_library(splash::internal ALIAS splash_internal)
+
 # ---- the Fortran module -------------------------------------------------------------------------------
 if(SPLASH_FORTRAN)
   add_subdirectory(fortran)
@@ -96,5 +110,5 @@ add_executable(splash_cli
   cli/models_command.cpp
   cli/sample_command.cpp
   cli/moments_command.cpp)
-target_link_libraries(splash_cli PRIVATE splash::splash_static CLI11::CLI11)
+target_link_libraries(splash_cli PRIVATE splash::splash_static splash::internal CLI11::CLI11)
 set_target_properties(splash_cli PROPERTIES OUTPUT_NAME splash)

@@ -1,8 +1,5 @@
-// Reads model files (docs/model-format.md). The only file of the library that sees toml++; it is
-// compiled header-only here so that hosts never link it.
-#define TOML_HEADER_ONLY 1
-#define TOML_EXCEPTIONS 1
-#include <toml++/toml.h>
+// Reads model files (docs/model-format.md). toml++ is compiled header-only (src/internal/toml.hpp), so
+// hosts never link it.
 
 #include "model_impl.hpp"
 #include "toml_reader.hpp"

@@ -1,8 +1,6 @@
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(splash_calibrate main.cpp fit_command.cpp)
-target_link_libraries(splash_calibrate PRIVATE splash_fit CLI11::CLI11)
-target_include_directories(splash_calibrate PRIVATE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_BINARY_DIR}/include"
-                                                   "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(splash_calibrate PRIVATE splash_fit splash_campaign splash::internal CLI11::CLI11)
 set_target_properties(splash_calibrate PROPERTIES OUTPUT_NAME splash-calibrate)
 install(TARGETS splash_calibrate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # The reports evaluate the fitted and the paper's laws with the runtime library itself, through the

@@ -1,11 +1,12 @@
 #include "fit_command.hpp"
 
-#include "campaign/runner.hpp"
 #include "fit/cohesive_fit.hpp"
 #include "fit/dry_fit.hpp"
 #include "fit/event_fit.hpp"
 #include "fit/least_squares.hpp"
 #include "fit/model_writer.hpp"
+#include "results/run_manifest.hpp"
+#include "results/tables.hpp"
 
 #include <splash/laws.hpp>
 #include <splash/model.hpp>
@@ -64,19 +65,16 @@ void run_report_script(const char* script, const std::vector<std::string>& resul
   for (const auto& r : results) command += " --results '" + r + "'";
   for (const auto& c : checks) command += " --check '" + c + "'";
   if (std::system(command.c_str()) != 0) {
-    throw campaign::CampaignError("the report script failed (needs python3-matplotlib: scripts/setup): " + command);
+    throw results::ResultsError("the report script failed (needs python3-matplotlib: scripts/setup): " + command);
   }
   std::printf("report: %s (%s)\n", dir.c_str(), script);
 }
 
 /// A campaign's records by the packing seed of their beds.
-using RecordsByPacking = std::map<std::uint64_t, std::vector<campaign::ImpactRecord>>;
+using RecordsByPacking = std::map<std::uint64_t, std::vector<results::ImpactRecord>>;
 
-void add_records_by_packing(const campaign::CampaignSpec& spec, const std::vector<campaign::ImpactRecord>& records,
-                            RecordsByPacking& out) {
-  std::vector<std::size_t> bed_of_id;
-  for (const auto& t : campaign::plan(spec)) bed_of_id.push_back(t.bed);
-  for (const auto& r : records) out[spec.beds[bed_of_id.at(static_cast<std::size_t>(r.id))].packing_seed].push_back(r);
+void add_records_by_packing(const std::vector<results::ImpactRecord>& records, RecordsByPacking& out) {
+  for (const auto& r : records) out[r.packing].push_back(r);
 }
 
 /// One fit per packing of an ensemble (no bootstrap): how much of the calibration is one bed's.
@@ -187,7 +185,7 @@ void write_model(const std::string& text, const std::string& output) {
   {
     std::ofstream out(output + ".tmp", std::ios::binary);
     out << text;
-    if (!out.flush()) throw campaign::CampaignError("cannot write " + output);
+    if (!out.flush()) throw results::ResultsError("cannot write " + output);
   }
   std::filesystem::rename(output + ".tmp", output);
 }
@@ -213,33 +211,33 @@ void print_common_rows(const fit::Estimate& A, const fit::Estimate& B, const fit
 /// Draws, from the fitted model, ten events at every (bed, angle, Fr) point per DEM impact there, and
 /// writes them as results files into `folder`: the report sets their histograms against the DEM's.
 void write_model_sample(const std::string& folder, const std::string& model_file,
-                        const std::vector<campaign::ImpactRecord>& dem) {
+                        const std::vector<results::ImpactRecord>& dem) {
   const splash::Model model = splash::Model::from_file(model_file).with_range_policy(splash::RangePolicy::extrapolate);
   std::map<std::tuple<double, double, double, double>, int> points;
   for (const auto& r : dem) ++points[{r.co, r.omega, r.theta_deg, r.fr}];
   splash::Generator g(1);
-  std::vector<campaign::ImpactRecord> sample;
+  std::vector<results::ImpactRecord> sample;
   for (const auto& [point, count] : points) {
     const auto& [co, omega, theta_deg, fr] = point;
     const splash::Bed bed = model.bed(co, omega);
     for (int i = 0; i < 10 * count; ++i) {
-      campaign::ImpactRecord r = fit::record_of_event(bed.sample(fr, splash::radians(theta_deg), g), fr,
+      results::ImpactRecord r = fit::record_of_event(bed.sample(fr, splash::radians(theta_deg), g), fr,
                                                       theta_deg, co, omega);
       r.id = static_cast<std::int64_t>(sample.size());
       sample.push_back(std::move(r));
     }
   }
   std::filesystem::create_directories(folder);
-  campaign::write_results(folder, std::move(sample));
+  results::write_results(folder, std::move(sample));
 }
 
 /// The rise the campaigns counted ejecta by ([measurement] rise), which the distributions' rise cut
 /// takes over so that they draw what the DEM counts; campaigns that count differently cannot be pooled.
-double common_rise(const std::vector<campaign::CampaignSpec>& specs) {
-  const double rise = specs.front().measure.rise;
-  for (const auto& s : specs) {
-    if (s.measure.rise != rise) {
-      throw campaign::CampaignError("campaigns " + specs.front().name + " and " + s.name +
+double common_rise(const std::vector<fit::FittedRun>& runs) {
+  const double rise = runs.front().run.rise;
+  for (const auto& r : runs) {
+    if (r.run.rise != rise) {
+      throw results::ResultsError("campaigns " + runs.front().run.campaign + " and " + r.run.campaign +
                                     " count ejecta at different rises ([measurement] rise): their distributions cannot be pooled");
     }
   }
@@ -247,7 +245,7 @@ double common_rise(const std::vector<campaign::CampaignSpec>& specs) {
 }
 
 /// The distributions of the splash event, or nothing (with the reason printed) for too few records.
-std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::ImpactRecord>& records, const fit::Estimate& A,
+std::optional<fit::EventFit> fit_distributions(const std::vector<results::ImpactRecord>& records, const fit::Estimate& A,
                                                const fit::Estimate& B, const fit::Estimate& A_z, const fit::Estimate& B_z,
                                                double rise) {
   try {
@@ -283,21 +281,22 @@ std::optional<fit::EventFit> fit_distributions(const std::vector<campaign::Impac
   }
 }
 
-int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spec,
-                   const std::vector<campaign::ImpactRecord>& records, const RecordsByPacking& by_packing,
-                   const std::string& output, int bootstrap, const std::string& report_dir) {
-  for (const auto& bed : spec.beds) {
-    if (bed.k_n != spec.beds.front().k_n || bed.dt != spec.beds.front().dt) {
-      throw campaign::CampaignError(results + ": its beds differ in stiffness; a dry fit pools beds of one stiffness only");
+int fit_dry_folder(const fit::FittedRun& run, const std::vector<results::ImpactRecord>& records,
+                   const RecordsByPacking& by_packing, const std::string& output, int bootstrap,
+                   const std::string& report_dir) {
+  const std::vector<results::BedRecord>& beds = run.run.beds;
+  for (const auto& bed : beds) {
+    if (bed.k_n != beds.front().k_n || bed.dt != beds.front().dt) {
+      throw results::ResultsError(run.folder + ": its beds differ in stiffness; a dry fit pools beds of one stiffness only");
     }
   }
-  fit::DryFit f = fit::fit_dry(records, bootstrap, spec.series.front().seed);
+  fit::DryFit f = fit::fit_dry(records, bootstrap, run.run.seed);
   const auto packings = fit_each_packing<fit::DryFit>(by_packing, [](const auto& r) { return fit::fit_dry(r, 0); });
   fit::add_packing_spread(f, packings.fits, {&fit::DryFit::A, &fit::DryFit::B, &fit::DryFit::A_z, &fit::DryFit::B_z,
                                              &fit::DryFit::fr_c, &fit::DryFit::alpha});
   const std::string name = std::filesystem::path(output).stem().string();
-  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, spec.measure.rise);
-  write_model(fit::dry_model_toml(name, f, events ? &*events : nullptr, spec, today()), output);
+  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, run.run.rise);
+  write_model(fit::dry_model_toml(name, f, events ? &*events : nullptr, run, today()), output);
   std::printf("%zu impacts, %zu rebounds, %d bootstrap refits; wrote %s\n", f.impacts, f.rebounds, f.bootstrap_samples,
               output.c_str());
   print_common_rows(f.A, f.B, f.A_z, f.B_z, "Fr_c", f.fr_c, f.alpha);
@@ -312,11 +311,11 @@ int fit_dry_folder(const std::string& results, const campaign::CampaignSpec& spe
   }
   if (!report_dir.empty()) {
     std::filesystem::create_directories(report_dir);
-    write_dry_json(report_dir + "/fit.json", spec.name, output, f, packings);
-    run_report_script("sec3_report.py", {results}, report_dir);
+    write_dry_json(report_dir + "/fit.json", run.run.campaign, output, f, packings);
+    run_report_script("sec3_report.py", {run.folder}, report_dir);
     if (events) {
       write_model_sample(report_dir + "/model-sample", output, records);
-      run_report_script("events_report.py", {results}, report_dir);
+      run_report_script("events_report.py", {run.folder}, report_dir);
     }
   }
   return 0;
@@ -363,11 +362,11 @@ void print_packing_laws(const PackingFits<fit::CohesiveFit>& packings) {
   }
 }
 
-int fit_wet_folders(const std::vector<std::string>& results, const std::vector<campaign::CampaignSpec>& specs,
-                    const std::vector<campaign::ImpactRecord>& records, const RecordsByPacking& by_packing,
+int fit_wet_folders(const std::vector<std::string>& results, const std::vector<fit::FittedRun>& runs,
+                    const std::vector<results::ImpactRecord>& records, const RecordsByPacking& by_packing,
                     const std::string& output, int bootstrap, const std::string& report_dir,
                     const std::vector<std::string>& checks) {
-  fit::CohesiveFit f = fit::fit_cohesive(records, bootstrap, specs.front().series.front().seed);
+  fit::CohesiveFit f = fit::fit_cohesive(records, bootstrap, runs.front().run.seed);
   const auto packings = fit_each_packing<fit::CohesiveFit>(by_packing, [](const auto& r) { return fit::fit_cohesive(r, 0); });
   fit::add_packing_spread(f, packings.fits,
                           {&fit::CohesiveFit::A, &fit::CohesiveFit::B, &fit::CohesiveFit::A_z, &fit::CohesiveFit::B_z,
@@ -418,8 +417,8 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
   }
   print_packing_laws(packings);
   const std::string name = std::filesystem::path(output).stem().string();
-  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, common_rise(specs));
-  write_model(fit::moist_model_toml(name, f, events ? &*events : nullptr, specs, today()), output);
+  const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, common_rise(runs));
+  write_model(fit::moist_model_toml(name, f, events ? &*events : nullptr, runs, today()), output);
   std::printf("wrote %s\n", output.c_str());
   if (!report_dir.empty()) {
     std::filesystem::create_directories(report_dir);
@@ -437,27 +436,24 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<c
 
 int fit_command(const std::vector<std::string>& results, const std::string& output, int bootstrap,
                 const std::string& report_dir, const std::vector<std::string>& checks) {
-  std::vector<campaign::CampaignSpec> specs;
-  std::vector<campaign::ImpactRecord> records;
+  std::vector<fit::FittedRun> runs;
+  std::vector<results::ImpactRecord> records;
   RecordsByPacking by_packing;
   for (const auto& folder : results) {
-    const std::string campaign_copy = folder + "/campaign.toml";
-    if (!std::filesystem::exists(campaign_copy)) {
-      throw campaign::CampaignError(folder + " is not a results folder (no campaign.toml in it)");
-    }
-    campaign::CampaignSpec spec = campaign::load_campaign(campaign_copy);
-    spec.path = "calibration/campaigns/" + spec.name + ".toml";  // where the shipped campaign lives
-    auto r = campaign::read_results(folder);
-    if (r.empty()) throw campaign::CampaignError(folder + " holds no impacts");
-    add_records_by_packing(spec, r, by_packing);
+    const results::RunManifest run = results::read_manifest(folder);
+    auto r = results::read_results(folder);
+    if (r.empty()) throw results::ResultsError(folder + " holds no impacts");
+    add_records_by_packing(r, by_packing);
+    runs.push_back(fit::fitted_run(folder, run, r));
     records.insert(records.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
-    specs.push_back(std::move(spec));
   }
-  const bool wet = std::any_of(specs.begin(), specs.end(), [](const auto& s) { return s.cohesive(); });
-  if (wet) return fit_wet_folders(results, specs, records, by_packing, output, bootstrap, report_dir, checks);
-  if (!checks.empty()) throw campaign::CampaignError("--check compares wet beds with a fitted cohesion law: the fit is dry");
+  const bool wet = std::any_of(runs.begin(), runs.end(), [](const auto& r) {
+    return std::any_of(r.run.beds.begin(), r.run.beds.end(), [](const auto& b) { return b.has_bridges(); });
+  });
+  if (wet) return fit_wet_folders(results, runs, records, by_packing, output, bootstrap, report_dir, checks);
+  if (!checks.empty()) throw results::ResultsError("--check compares wet beds with a fitted cohesion law: the fit is dry");
   if (results.size() != 1) {
-    throw campaign::CampaignError("a dry fit takes one results folder (several are fitted together only for wet beds)");
+    throw results::ResultsError("a dry fit takes one results folder (several are fitted together only for wet beds)");
   }
-  return fit_dry_folder(results.front(), specs.front(), records, by_packing, output, bootstrap, report_dir);
+  return fit_dry_folder(runs.front(), records, by_packing, output, bootstrap, report_dir);
 }

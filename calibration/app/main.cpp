@@ -6,7 +6,7 @@
 
 #include <splash/errors.hpp>
 
-#include "cli/parse_command_line.hpp"  // src/cli: shared with the splash CLI
+#include "parse_command_line.hpp"  // src/internal: shared with the splash CLI
 
 #include <splash/version.hpp>
 
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*fit_cmd) return fit_command(results, model_out, bootstrap, report_dir, check_dirs);
-  } catch (const campaign::CampaignError& e) {
+  } catch (const common::InputError& e) {  // a campaign file or results folder that cannot be used
     std::cerr << "splash-calibrate: error: " << e.what() << "\n";
     return 2;
   } catch (const fit::FitError& e) {

@@ -1,7 +1,10 @@
 #include "runner.hpp"
 
 #include "protocol/packing_file.hpp"
-#include "protocol/random.hpp"
+#include "results/run_manifest.hpp"
+
+#include <splash/version.hpp>
+#include "common/random.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -15,6 +18,11 @@
 #include <thread>
 
 namespace campaign {
+
+using results::ImpactRecord;
+using results::read_results;
+using results::write_results;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,12 +33,6 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t id) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
-}
-
-std::string hex(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
 }
 
 std::string file_text(const std::string& path) {
@@ -83,7 +85,7 @@ std::vector<ImpactTask> plan(const CampaignSpec& spec) {
             t.fr = fr;
             t.theta_deg = theta;
             t.seed = derive_seed(series.seed, static_cast<std::uint64_t>(id - first_of_bed));
-            protocol::Random rng(t.seed);
+            common::Random rng(t.seed);
             t.x = 0.5 * spec.packing.width + series.spread * (2.0 * rng.uniform() - 1.0);
             tasks.push_back(t);
           }
@@ -99,12 +101,12 @@ protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index
   const BedSpec& bed = spec.beds.at(bed_index);
   protocol::PackingSpec p = spec.packing;
   p.seed = bed.packing_seed;
-  std::string key = "width " + hex(p.width) + " fill " + hex(p.fill_height) + " wall " + hex(p.wall_diameter) +
-                    " d " + hex(p.min_diameter) + " " + hex(p.max_diameter) + " n " + std::to_string(p.grains) +
-                    " seed " + std::to_string(p.seed) + " k_n " + hex(p.dem.k_n) + " e_n " + hex(p.dem.e_n) + " mu " +
-                    hex(p.dem.mu) + " dt " + hex(p.dem.dt) + " rest " + hex(p.rest_energy);
+  protocol::Packing recipe;
+  recipe.spec = p;
+  recipe.dem = p.dem;
+  const std::string poured = protocol::recipe_identity(recipe);
   char name[64];
-  std::snprintf(name, sizeof name, "dry-%016llx.pack", static_cast<unsigned long long>(fnv1a64(key)));
+  std::snprintf(name, sizeof name, "dry-%016llx.pack", static_cast<unsigned long long>(results::fnv1a64(poured)));
   fs::create_directories(spec.packing_cache);
   const std::string dry_path = (fs::path(spec.packing_cache) / name).string();
   protocol::Packing dry;
@@ -118,10 +120,14 @@ protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index
     log_stats(dry, log);
   }
   if (!bed.has_bridges() && bed.k_n == p.dem.k_n && bed.dt == p.dem.dt && bed.mu == p.dem.mu) return dry;
-  // Every bed of a campaign comes from the same poured packing: bridges set and stiffness changed on it.
-  key += " Co " + hex(bed.cohesion.co) + " Omega " + hex(bed.cohesion.omega) + " bed k_n " + hex(bed.k_n) + " dt " +
-         hex(bed.dt) + (bed.mu != p.dem.mu ? " mu " + hex(bed.mu) : std::string());
-  std::snprintf(name, sizeof name, "bed-%016llx.pack", static_cast<unsigned long long>(fnv1a64(key)));
+  // Every bed of a campaign comes from the same poured packing: bridges set and stiffness changed on it,
+  // so its identity is the pour's and the settling's.
+  recipe.cohesion = bed.cohesion;
+  recipe.dem.k_n = bed.k_n;
+  recipe.dem.dt = bed.dt;
+  recipe.dem.mu = bed.mu;
+  std::snprintf(name, sizeof name, "bed-%016llx.pack",
+                static_cast<unsigned long long>(results::fnv1a64(poured + " settled " + protocol::recipe_identity(recipe))));
   const std::string bed_path = (fs::path(spec.packing_cache) / name).string();
   if (fs::exists(bed_path)) {
     if (log) log("packing: reusing " + bed_path);
@@ -135,6 +141,26 @@ protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index
   protocol::save_packing(settled, bed_path);
   log_stats(settled, log);
   return settled;
+}
+
+results::RunManifest describe_run(const CampaignSpec& spec) {
+  results::RunManifest run;
+  run.campaign = spec.name;
+  run.campaign_path = spec.path;
+  run.campaign_hash = spec.hash;
+  run.engine = std::string("splash-dem ") + SPLASH_VERSION_STRING + " (2D)";
+  run.seed = spec.series.front().seed;
+  run.rise = spec.measure.rise;
+  run.reference = spec.measure.reference == protocol::EjectionReference::surface ? "surface" : "grain";
+  run.box_width = spec.packing.width;
+  run.fill_height = spec.packing.fill_height;
+  run.min_diameter = spec.packing.min_diameter;
+  run.max_diameter = spec.packing.max_diameter;
+  run.e_n = spec.packing.dem.e_n;
+  for (const BedSpec& b : spec.beds) {
+    run.beds.push_back({b.packing_seed, b.cohesion.co, b.cohesion.omega, b.k_n, b.dt, b.mu});
+  }
+  return run;
 }
 
 std::vector<std::string> describe_beds(const CampaignSpec& spec) {
@@ -186,6 +212,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
     std::ofstream copy(copy_path, std::ios::binary);
     copy << spec.text;
   }
+  results::write_manifest(folder.string(), describe_run(spec));
   std::set<std::int64_t> done;
   for (const auto& r : existing) done.insert(r.id);
   // Start the append files afresh from what was read, so that torn lines and orphan ejecta are gone.
@@ -230,6 +257,8 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
         const ImpactTask& t = pending[k];
         ImpactRecord rec;
         rec.id = t.id;
+        rec.bed = t.bed;
+        rec.packing = spec.beds[t.bed].packing_seed;
         rec.fr = t.fr;
         rec.theta_deg = t.theta_deg;
         rec.co = spec.beds[t.bed].cohesion.co;
@@ -306,6 +335,7 @@ std::size_t merge_parts(const CampaignSpec& spec, int parts) {
     std::ofstream copy(fs::path(spec.output) / "campaign.toml", std::ios::binary);
     copy << spec.text;
   }
+  results::write_manifest(spec.output, describe_run(spec));
   const std::size_t n = all.size();
   write_results(spec.output, std::move(all));
   return n;

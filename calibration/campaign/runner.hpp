@@ -4,7 +4,8 @@
 #ifndef CAMPAIGN_RUNNER_HPP
 #define CAMPAIGN_RUNNER_HPP
 
-#include "results.hpp"
+#include "results/run_manifest.hpp"
+#include "results/tables.hpp"
 #include "spec.hpp"
 
 #include <atomic>
@@ -60,6 +61,9 @@ struct RunSummary {
 };
 
 RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options);
+
+/// What the results folder's run.toml says of this campaign: its file, hash, beds and counting rule.
+results::RunManifest describe_run(const CampaignSpec& spec);
 
 /// One line per bed: its cohesion, stiffness, step, K = k_n / Gamma and impact count.
 std::vector<std::string> describe_beds(const CampaignSpec& spec);

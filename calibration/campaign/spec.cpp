@@ -1,8 +1,8 @@
-#define TOML_HEADER_ONLY 1
-#define TOML_EXCEPTIONS 1
 #include "spec.hpp"
 
-#include "toml_reader.hpp"  // from src/: the strict table reader shared with model files
+#include "toml_reader.hpp"  // src/internal: the strict table reader shared with model files
+
+#include "results/run_manifest.hpp"  // fnv1a64
 
 #include <algorithm>
 #include <cmath>
@@ -114,19 +114,6 @@ double minimum_stiffness(double co) { return min_stiffness_ratio * co / 3.141592
 
 double stiffness_ratio(double k_n, double co) { return k_n * 3.14159265358979323846 / co; }
 
-CampaignError::CampaignError(const std::string& file, int line, const std::string& key, const std::string& problem)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                         (key.empty() ? std::string() : key + ": ") + problem) {}
-
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 double default_dt(double k_n, double min_diameter, double density) {
   const double m = density * 3.14159265358979323846 * std::pow(min_diameter, 3) / 6.0;
   const double dt = dem::contact_time(k_n, m) / 25.0;
@@ -232,7 +219,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
   CampaignSpec c;
   c.path = path;
   c.text = text;
-  c.hash = fnv1a64(text);
+  c.hash = results::fnv1a64(text);
   Reader root(path, root_table, "");
   const std::string schema = root.string("schema");
   if (schema != "splash-campaign/1") root.fail(root.find("schema"), "schema", "unknown schema \"" + schema + "\" (expected \"splash-campaign/1\")");

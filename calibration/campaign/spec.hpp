@@ -3,6 +3,7 @@
 #ifndef CAMPAIGN_SPEC_HPP
 #define CAMPAIGN_SPEC_HPP
 
+#include "common/input_error.hpp"
 #include "protocol/impact.hpp"
 #include "protocol/packing.hpp"
 
@@ -15,10 +16,9 @@
 namespace campaign {
 
 /// A campaign file that cannot be used: "FILE:LINE: KEY: problem".
-class CampaignError : public std::runtime_error {
+class CampaignError : public common::InputError {
  public:
-  CampaignError(const std::string& file, int line, const std::string& key, const std::string& problem);
-  explicit CampaignError(const std::string& message) : std::runtime_error(message) {}
+  using InputError::InputError;
 };
 
 /// One bed the impacts hit: the poured packing with this cohesion, settled at the impacts' stiffness.
@@ -71,9 +71,6 @@ inline constexpr double min_stiffness_ratio = 5e3;
 double minimum_stiffness(double co);
 /// K = k_n / Gamma of a bed (Gamma = Co / pi in m g / d units), Co > 0.
 double stiffness_ratio(double k_n, double co);
-
-/// FNV-1a 64-bit hash (provenance, not security).
-std::uint64_t fnv1a64(const std::string& text);
 
 /// Default step for a stiffness: t_c/25 for the lightest grain, rounded down to one significant digit
 /// (k_n = 2e5 with grains down to 0.8 d gives 1e-4).

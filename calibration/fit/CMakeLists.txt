@@ -1,4 +1,5 @@
 # Fits of the laws to campaign results: GSL (GPL) behind a small interface, Eigen for the vectors.
+# It reads the results files (splash_results) and links no engine: a check below the project keeps it so.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 find_package(Eigen3 CONFIG REQUIRED)
@@ -12,8 +13,6 @@ add_library(splash_fit STATIC
   event_fit.cpp
   cohesive_fit.cpp
   model_writer.cpp)
-target_link_libraries(splash_fit PUBLIC splash_campaign Eigen3::Eigen PRIVATE PkgConfig::GSL)
-target_include_directories(splash_fit PUBLIC "${PROJECT_SOURCE_DIR}/calibration"
-                                      PRIVATE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_BINARY_DIR}/include"
-                                              # the rise cut's integrals, shared with the runtime's moments
-                                              "${PROJECT_SOURCE_DIR}/src")
+# The rise cut's integrals are the runtime's own (src/internal), shared with its moments.
+target_link_libraries(splash_fit PUBLIC splash_results splash::splash_static Eigen3::Eigen PRIVATE PkgConfig::GSL splash::internal)
+target_include_directories(splash_fit PUBLIC "${PROJECT_SOURCE_DIR}/calibration")

@@ -198,7 +198,7 @@ Result fit_combined_best(const CombinedLayout& layout, const Impacts& impacts, c
 
 }  // namespace
 
-CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& records, int bootstrap, std::uint64_t seed) {
+CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int bootstrap, std::uint64_t seed) {
   const Impacts all = all_of(records);
   if (all.empty()) throw FitError("no impacts to fit");
   CohesiveFit out;

@@ -7,7 +7,7 @@
 #define FIT_COHESIVE_FIT_HPP
 
 #include "broken_power_law.hpp"
-#include "campaign/results.hpp"
+#include "results/records.hpp"
 #include "estimate.hpp"
 
 #include <cstdint>
@@ -60,7 +60,7 @@ struct CohesiveFit {
 
 /// Fits the Section IV laws. `bootstrap` refits resample the impacts within each (Co, Omega, theta, Fr)
 /// point; throws FitError without enough data.
-CohesiveFit fit_cohesive(const std::vector<campaign::ImpactRecord>& impacts, int bootstrap = 200, std::uint64_t seed = 1);
+CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& impacts, int bootstrap = 200, std::uint64_t seed = 1);
 
 }  // namespace fit
 

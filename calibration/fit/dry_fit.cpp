@@ -59,7 +59,7 @@ std::vector<double> flatten(const Point& p) {
 
 }  // namespace
 
-DryFit fit_dry(const std::vector<campaign::ImpactRecord>& impacts, int bootstrap, std::uint64_t seed) {
+DryFit fit_dry(const std::vector<results::ImpactRecord>& impacts, int bootstrap, std::uint64_t seed) {
   const Impacts all = all_of(impacts);
   const Point best = fit_once(all);
   int kept = 0;

@@ -5,7 +5,7 @@
 #ifndef FIT_DRY_FIT_HPP
 #define FIT_DRY_FIT_HPP
 
-#include "campaign/results.hpp"
+#include "results/records.hpp"
 #include "estimate.hpp"
 
 #include <cstdint>
@@ -30,7 +30,7 @@ struct DryFit {
 
 /// Fits the laws to dry-bed impacts. `bootstrap` resamples the impacts with replacement within each
 /// (theta, Fr) point that many times (0: none), from `seed`. Throws FitError without enough data.
-DryFit fit_dry(const std::vector<campaign::ImpactRecord>& impacts, int bootstrap = 200, std::uint64_t seed = 1);
+DryFit fit_dry(const std::vector<results::ImpactRecord>& impacts, int bootstrap = 200, std::uint64_t seed = 1);
 
 }  // namespace fit
 

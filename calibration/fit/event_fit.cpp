@@ -4,7 +4,7 @@
 #include "least_squares.hpp"
 #include "family_fit.hpp"
 #include "maximum_likelihood.hpp"
-#include "rise_cut.hpp"  // the runtime's rise cut, integrated as the moments integrate it
+#include "rise_cut.hpp"  // src/internal: the runtime's rise cut, integrated as the moments integrate it
 
 #include <splash/distributions.hpp>
 #include <splash/laws.hpp>
@@ -41,7 +41,7 @@ double truncated_cdf(double x, double mu, double sigma, double lo, double hi) {
 struct Regressors {
   bool cohesive = false;
   Eigen::Index size() const { return cohesive ? 4 : 3; }
-  Eigen::RowVectorXd operator()(const campaign::ImpactRecord& r) const {
+  Eigen::RowVectorXd operator()(const results::ImpactRecord& r) const {
     Eigen::RowVectorXd x(size());
     x[0] = 1.0;
     x[1] = std::log(r.fr);
@@ -102,7 +102,7 @@ LikelihoodFit truncated_regression(const Eigen::MatrixXd& x, const Eigen::Vector
 /// least squares), with a weak ridge penalty ridge |b|^2 / 2: where every grain rebounds the
 /// unpenalised maximum runs to infinity, and the penalty keeps it finite (P near 1, with finite
 /// errors), while it moves paper-sec3-beds' coefficients by less than 2 % of their errors.
-void fit_rebound_probability(const std::vector<campaign::ImpactRecord>& records, const Regressors& regressors,
+void fit_rebound_probability(const std::vector<results::ImpactRecord>& records, const Regressors& regressors,
                              EventFit& out) {
   const Eigen::Index k = regressors.size();
   Eigen::VectorXd b = Eigen::VectorXd::Zero(k);
@@ -130,9 +130,9 @@ double clipped_restitution(const splash::ReboundLaw& law, double theta_deg) {
   return std::fmin(1.0, std::fmax(1e-6, splash::restitution_mean(law, splash::radians(theta_deg))));
 }
 
-void fit_restitution_spread(const std::vector<const campaign::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
+void fit_restitution_spread(const std::vector<const results::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
                             EventFit& out) {
-  auto mean_e = [&](const campaign::ImpactRecord* r) { return clipped_restitution(law, r->theta_deg); };
+  auto mean_e = [&](const results::ImpactRecord* r) { return clipped_restitution(law, r->theta_deg); };
   const LikelihoodFit f = maximise_likelihood(
       [&](const Eigen::VectorXd& p) {
         const double cv = std::exp(p[0]);
@@ -191,13 +191,13 @@ CorrelatedAngle fit_correlated_angle(const Eigen::MatrixXd& x, const Eigen::Vect
 }
 
 /// The rebound angle given e's standardised parent normal, (e - mean) / (e_cv mean).
-void fit_rebound_angle(const std::vector<const campaign::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
+void fit_rebound_angle(const std::vector<const results::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
                        const Regressors& regressors, EventFit& out) {
   const Eigen::Index n = static_cast<Eigen::Index>(rebounds.size());
   Eigen::MatrixXd x(n, regressors.size());
   Eigen::VectorXd z(n), angle(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const campaign::ImpactRecord& r = *rebounds[static_cast<std::size_t>(i)];
+    const results::ImpactRecord& r = *rebounds[static_cast<std::size_t>(i)];
     x.row(i) = regressors(r);
     const double mean = clipped_restitution(law, r.theta_deg);
     z[i] = (r.outcome.e - mean) / (out.laws.e_cv * mean);
@@ -222,7 +222,7 @@ void store_ejection_angle(const CorrelatedAngle& a, EventFit& out) {
 }
 
 /// ln(speed) by least squares, then the angle given the standardised ln(speed).
-void fit_ejecta_velocities(const std::vector<campaign::ImpactRecord>& records, const Regressors& regressors,
+void fit_ejecta_velocities(const std::vector<results::ImpactRecord>& records, const Regressors& regressors,
                            EventFit& out) {
   const Eigen::Index k = regressors.size();
   Eigen::Index n = 0;
@@ -261,7 +261,7 @@ void fit_ejecta_velocities(const std::vector<campaign::ImpactRecord>& records, c
 struct ImpactPoints {
   std::vector<Eigen::RowVectorXd> x;
   std::map<std::tuple<double, double, double, double>, std::size_t> index;
-  std::size_t of(const campaign::ImpactRecord& r, const Regressors& regressors) {
+  std::size_t of(const results::ImpactRecord& r, const Regressors& regressors) {
     const auto [it, added] = index.try_emplace({r.co, r.omega, r.theta_deg, r.fr}, x.size());
     if (added) x.push_back(regressors(r));
     return it->second;
@@ -294,7 +294,7 @@ struct RisenSample {
 /// The ejecta that rose by the cut, ln(speed) and the angle's law fitted together by maximum
 /// likelihood: ln f(ln speed) + ln f(angle | speed) - ln M(point), M the share of the point's ejecta
 /// that rise; started from the fit without the cut. Ejecta whose velocity cannot rise are left out.
-void fit_rising_ejecta(const std::vector<campaign::ImpactRecord>& records, const Regressors& regressors, double min_vz,
+void fit_rising_ejecta(const std::vector<results::ImpactRecord>& records, const Regressors& regressors, double min_vz,
                        EventFit& out) {
   ImpactPoints points;
   RisenSample sample;
@@ -376,14 +376,14 @@ void fit_rising_ejecta(const std::vector<campaign::ImpactRecord>& records, const
 }
 
 /// Poisson and negative binomial counts around each impact's mean.
-void fit_count_family(const std::vector<campaign::ImpactRecord>& records, EventFit& out) {
+void fit_count_family(const std::vector<results::ImpactRecord>& records, EventFit& out) {
   using Point = std::tuple<double, double, double, double>;
   struct Sums {
     double n = 0.0, count = 0.0, left = 0.0;
   };
   std::map<Point, Sums> points;
-  auto point_of = [](const campaign::ImpactRecord& r) { return Point{r.co, r.omega, r.theta_deg, r.fr}; };
-  auto left_of = [](const campaign::ImpactRecord& r) { return r.outcome.rebound ? 1.0 - r.outcome.e * r.outcome.e : 1.0; };
+  auto point_of = [](const results::ImpactRecord& r) { return Point{r.co, r.omega, r.theta_deg, r.fr}; };
+  auto left_of = [](const results::ImpactRecord& r) { return r.outcome.rebound ? 1.0 - r.outcome.e * r.outcome.e : 1.0; };
   for (const auto& r : records) {
     Sums& s = points[point_of(r)];
     s.n += 1.0;
@@ -450,7 +450,7 @@ void require_finite(const EventFit& f) {
 }
 
 /// The families that fit each point's own records best (EventFit::speed_family_best, count_family_best).
-void compare_families_per_point(const std::vector<campaign::ImpactRecord>& records, EventFit& out) {
+void compare_families_per_point(const std::vector<results::ImpactRecord>& records, EventFit& out) {
   struct Point {
     std::vector<double> speeds, counts;
   };
@@ -468,9 +468,9 @@ void compare_families_per_point(const std::vector<campaign::ImpactRecord>& recor
 
 }  // namespace
 
-campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
+results::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
                                        double omega) {
-  campaign::ImpactRecord r;
+  results::ImpactRecord r;
   r.fr = fr;
   r.theta_deg = theta_deg;
   r.co = co;
@@ -482,7 +482,7 @@ campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double 
     r.outcome.rebound_angle_deg = splash::degrees(std::atan2(event.rebound_velocity.z, event.rebound_velocity.x));
   }
   for (const auto& v : event.ejecta) {
-    protocol::Ejectum e;
+    results::Ejectum e;
     e.vx = v.x;
     e.vz = v.z;
     e.speed = std::hypot(v.x, v.z);
@@ -492,11 +492,11 @@ campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double 
   return r;
 }
 
-EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise) {
+EventFit fit_events(const std::vector<results::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise) {
   if (!(rise >= 0.0 && std::isfinite(rise))) throw FitError("the rise cut must be finite and >= 0 (grain diameters)");
   EventFit out;
   const double min_vz = std::sqrt(2.0 * rise);
-  std::vector<const campaign::ImpactRecord*> rebounds;
+  std::vector<const results::ImpactRecord*> rebounds;
   Regressors regressors;
   for (const auto& r : records) {
     if (r.fr <= 0.0) throw FitError("an impact with Fr = " + std::to_string(r.fr) + " cannot be fitted (ln Fr)");

@@ -24,7 +24,7 @@
 #ifndef FIT_EVENT_FIT_HPP
 #define FIT_EVENT_FIT_HPP
 
-#include "campaign/results.hpp"
+#include "results/records.hpp"
 
 #include <splash/event.hpp>
 #include <splash/model.hpp>
@@ -71,13 +71,13 @@ struct EventFit {
 
 /// A sampled splash event as a campaign record of an impact (fr, theta_deg, co, omega): what a DEM impact
 /// would have recorded, so that model samples and DEM results are read, fitted and plotted alike.
-campaign::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
+results::ImpactRecord record_of_event(const splash::SplashEvent& event, double fr, double theta_deg, double co,
                                        double omega);
 
 /// Fits the families to `records` with `rebound` the model's Eq. 8-9 law and the rise cut `rise`
 /// (grain diameters: the campaigns' count, which the ejecta take where their records obey it; 0: none). Impacts are grouped into points by (Co, Omega, theta, Fr). Throws FitError with too few
 /// rebounds or ejecta (30 each) or a negative rise.
-EventFit fit_events(const std::vector<campaign::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise);
+EventFit fit_events(const std::vector<results::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise);
 
 }  // namespace fit
 

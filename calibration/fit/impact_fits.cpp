@@ -1,6 +1,6 @@
 #include "impact_fits.hpp"
 
-#include "protocol/random.hpp"
+#include "common/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 namespace fit {
 double sin_deg(double deg) { return std::sin(deg * 3.14159265358979323846 / 180.0); }
 
-Impacts all_of(const std::vector<campaign::ImpactRecord>& records) {
+Impacts all_of(const std::vector<results::ImpactRecord>& records) {
   Impacts out;
   for (const auto& r : records) out.push_back(&r);
   return out;
@@ -107,7 +107,7 @@ std::vector<double> bootstrap_spread(const Impacts& impacts, int refits, std::ui
                                      const std::function<std::vector<double>(const Impacts&)>& statistic, int* kept) {
   std::map<std::tuple<double, double, double, double>, Impacts> groups;
   for (const auto* r : impacts) groups[{r->co, r->omega, r->theta_deg, r->fr}].push_back(r);
-  protocol::Random rng(seed);
+  common::Random rng(seed);
   std::vector<std::vector<double>> rows;
   for (int b = 0; b < refits; ++b) {
     Impacts sample;

@@ -3,7 +3,7 @@
 #ifndef FIT_IMPACT_FITS_HPP
 #define FIT_IMPACT_FITS_HPP
 
-#include "campaign/results.hpp"
+#include "results/records.hpp"
 #include "least_squares.hpp"
 
 #include <cstdint>
@@ -12,12 +12,12 @@
 
 namespace fit {
 
-using Impacts = std::vector<const campaign::ImpactRecord*>;
+using Impacts = std::vector<const results::ImpactRecord*>;
 
 /// sin(theta) for an impact angle in degrees, as the records give it.
 double sin_deg(double deg);
 
-Impacts all_of(const std::vector<campaign::ImpactRecord>& records);
+Impacts all_of(const std::vector<results::ImpactRecord>& records);
 Impacts rebounds_of(const Impacts& impacts);
 
 /// Eq. 8, e = A - B sin(theta), over rebounds: parameters A, B.

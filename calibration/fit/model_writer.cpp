@@ -109,32 +109,32 @@ std::string distributions_uncertainty_toml(const EventFit& f) {
   return o.str();
 }
 
-std::string join(const std::vector<campaign::CampaignSpec>& specs, const std::function<std::string(const campaign::CampaignSpec&)>& f,
+std::string join(const std::vector<FittedRun>& runs, const std::function<std::string(const FittedRun&)>& f,
                  const char* separator = ", ") {
   std::string out;
-  for (const auto& s : specs) out += (out.empty() ? "" : separator) + f(s);
+  for (const auto& r : runs) out += (out.empty() ? "" : separator) + f(r);
   return out;
 }
 
-std::string model_toml(const std::string& name, const Laws& f, const std::vector<campaign::CampaignSpec>& specs,
+std::string model_toml(const std::string& name, const Laws& f, const std::vector<FittedRun>& runs,
                        const std::string& date) {
   double fr_lo = HUGE_VAL, fr_hi = -HUGE_VAL, th_lo = HUGE_VAL, th_hi = -HUGE_VAL;
   double co_lo = HUGE_VAL, co_hi = -HUGE_VAL, om_lo = HUGE_VAL, om_hi = -HUGE_VAL, kn_lo = HUGE_VAL, kn_hi = -HUGE_VAL;
   std::set<std::uint64_t> seeds;
-  for (const auto& s : specs) {
-    fr_lo = std::min(fr_lo, s.fr_range().first);
-    fr_hi = std::max(fr_hi, s.fr_range().second);
-    th_lo = std::min(th_lo, s.theta_range().first);
-    th_hi = std::max(th_hi, s.theta_range().second);
-    for (const auto& b : s.beds) {
+  for (const auto& s : runs) {
+    fr_lo = std::min(fr_lo, s.fr.first);
+    fr_hi = std::max(fr_hi, s.fr.second);
+    th_lo = std::min(th_lo, s.theta_deg.first);
+    th_hi = std::max(th_hi, s.theta_deg.second);
+    for (const auto& b : s.run.beds) {
       // A bed without bridges is the dry limit, Co = 0, whatever its nominal Co.
-      co_lo = std::min(co_lo, b.has_bridges() ? b.cohesion.co : 0.0);
-      co_hi = std::max(co_hi, b.cohesion.co);
-      om_lo = std::min(om_lo, b.cohesion.omega);
-      om_hi = std::max(om_hi, b.cohesion.omega);
+      co_lo = std::min(co_lo, b.has_bridges() ? b.co : 0.0);
+      co_hi = std::max(co_hi, b.co);
+      om_lo = std::min(om_lo, b.omega);
+      om_hi = std::max(om_hi, b.omega);
       kn_lo = std::min(kn_lo, b.k_n);
       kn_hi = std::max(kn_hi, b.k_n);
-      seeds.insert(b.packing_seed);
+      seeds.insert(b.packing);
     }
   }
   // One packing: its seed; an ensemble: the list (the provenance a reader needs to redo the pours).
@@ -144,18 +144,17 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
     for (auto it = seeds.begin(); it != seeds.end(); ++it) packing += (it == seeds.begin() ? "" : ", ") + std::to_string(*it);
     packing += "]";
   }
-  const std::string names = join(specs, [](const auto& s) { return s.name; });
-  const std::string paths = join(specs, [](const auto& s) { return s.path; });
-  const std::string hashes = join(specs, [](const auto& s) {
+  const std::string names = join(runs, [](const auto& s) { return s.run.campaign; });
+  const std::string paths = join(runs, [](const auto& s) { return s.run.campaign_path; });
+  const std::string hashes = join(runs, [](const auto& s) {
     char hash[24];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.hash));
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.run.campaign_hash));
     return std::string(hash);
   });
-  const campaign::CampaignSpec& first = specs.front();
-  const auto& p = first.packing;
+  const results::RunManifest& first = runs.front().run;
   std::ostringstream o;
-  o << "# Written by splash-calibrate fit from the results of " << (specs.size() > 1 ? "campaigns " : "campaign ") << names
-    << ". Refit with\n# splash-calibrate fit " << join(specs, [](const auto& s) { return s.output; }, " ") << " -o models/" << name
+  o << "# Written by splash-calibrate fit from the results of " << (runs.size() > 1 ? "campaigns " : "campaign ") << names
+    << ". Refit with\n# splash-calibrate fit " << join(runs, [](const auto& s) { return s.folder; }, " ") << " -o models/" << name
     << ".toml\n"
     << "schema = \"splash-model/1\"\n"
     << "name = " << quoted(name) << "\n"
@@ -171,9 +170,9 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
     << "bootstrap_samples = " << f.bootstrap_samples << "\n\n"
     << "[source.dem]\n"
     << "k_n = " << num(kn_lo) << (kn_hi > kn_lo ? "\nk_n_max = " + num(kn_hi) + "  # raised to keep K = k_n / Gamma >= 5e3" : "")
-    << "\ndt = " << num(first.beds.front().dt) << "\ne_n = " << num(p.dem.e_n) << "\nmu = " << num(first.beds.front().mu)
-    << "\nbox_width = " << num(p.width) << "\nfill_height = " << num(p.fill_height) << "\nmin_diameter = "
-    << num(p.min_diameter) << "\nmax_diameter = " << num(p.max_diameter) << "\n" << packing << "\n\n"
+    << "\ndt = " << num(first.beds.front().dt) << "\ne_n = " << num(first.e_n) << "\nmu = " << num(first.beds.front().mu)
+    << "\nbox_width = " << num(first.box_width) << "\nfill_height = " << num(first.fill_height) << "\nmin_diameter = "
+    << num(first.min_diameter) << "\nmax_diameter = " << num(first.max_diameter) << "\n" << packing << "\n\n"
     << "[rebound]  # Eqs. 8-9\n"
     << "A = " << num(f.A.value) << "\nB = " << num(f.B.value) << "\nA_z = " << num(f.A_z.value) << "\nB_z = "
     << num(f.B_z.value) << "\n\n"
@@ -225,21 +224,31 @@ std::string model_toml(const std::string& name, const Laws& f, const std::vector
 
 }  // namespace
 
-std::string dry_model_toml(const std::string& name, const DryFit& f, const EventFit* events,
-                           const campaign::CampaignSpec& spec, const std::string& date) {
+FittedRun fitted_run(const std::string& folder, const results::RunManifest& run,
+                     const std::vector<results::ImpactRecord>& impacts) {
+  FittedRun out{folder, run, {HUGE_VAL, -HUGE_VAL}, {HUGE_VAL, -HUGE_VAL}};
+  for (const auto& r : impacts) {
+    out.fr = {std::min(out.fr.first, r.fr), std::max(out.fr.second, r.fr)};
+    out.theta_deg = {std::min(out.theta_deg.first, r.theta_deg), std::max(out.theta_deg.second, r.theta_deg)};
+  }
+  return out;
+}
+
+std::string dry_model_toml(const std::string& name, const DryFit& f, const EventFit* events, const FittedRun& run,
+                           const std::string& date) {
   Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c, f.alpha, nullptr, events, f.impacts, f.rebounds, f.bootstrap_samples,
             "This project's 2D DEM, dry bed: Eqs. 8-11 fitted to " + std::to_string(f.impacts) + " impacts (" +
-                std::to_string(f.rebounds) + " rebounds) of campaign " + spec.name};
-  return model_toml(name, laws, {spec}, date);
+                std::to_string(f.rebounds) + " rebounds) of campaign " + run.run.campaign};
+  return model_toml(name, laws, {run}, date);
 }
 
 std::string moist_model_toml(const std::string& name, const CohesiveFit& f, const EventFit* events,
-                             const std::vector<campaign::CampaignSpec>& specs, const std::string& date) {
+                             const std::vector<FittedRun>& runs, const std::string& date) {
   Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c0, f.alpha, &f, events, f.impacts, f.rebounds, f.bootstrap_samples,
             "This project's 2D DEM, wet beds: Eqs. 8-11 and the combined cohesion law of Eqs. 22-24 fitted to " +
                 std::to_string(f.impacts) + " impacts (" + std::to_string(f.rebounds) + " rebounds) of campaigns " +
-                join(specs, [](const auto& s) { return s.name; })};
-  return model_toml(name, laws, specs, date);
+                join(runs, [](const auto& s) { return s.run.campaign; })};
+  return model_toml(name, laws, runs, date);
 }
 
 }  // namespace fit

@@ -3,4 +3,5 @@ add_library(splash_protocol STATIC
   packing.cpp
   packing_file.cpp
   impact.cpp)
-target_link_libraries(splash_protocol PUBLIC splash_dem)
+# Its impacts report in the plain records of the results (calibration/results/records.hpp).
+target_link_libraries(splash_protocol PUBLIC splash_dem splash_results)

@@ -44,7 +44,7 @@ struct Track {
 
 }  // namespace
 
-ImpactOutcome run_impact(const dem::World& bed, const ImpactSpec& spec, const MeasureSpec& m) {
+results::ImpactOutcome run_impact(const dem::World& bed, const ImpactSpec& spec, const MeasureSpec& m) {
   if (!(spec.fr > 0.0 && spec.theta_deg > 0.0 && spec.theta_deg <= 90.0 && spec.diameter > 0.0)) {
     throw dem::Error("impact: need Fr > 0, theta in (0, 90] degrees and a positive impactor diameter");
   }
@@ -78,7 +78,7 @@ ImpactOutcome run_impact(const dem::World& bed, const ImpactSpec& spec, const Me
   const std::size_t k = world.add_grain({spec.x - back * ux, aim_z - back * uz, speed * ux, speed * uz, 0.0,
                                          spec.diameter, false});
 
-  ImpactOutcome out;
+  results::ImpactOutcome out;
   const double v_in = speed, v_in_z = speed * std::sin(theta);
   bool rebounded = false, impactor_touched = false;
   double out_vx = 0.0, out_vz = 0.0;

@@ -4,6 +4,7 @@
 #define PROTOCOL_IMPACT_HPP
 
 #include "dem/world.hpp"
+#include "results/records.hpp"
 
 #include <cstddef>
 #include <vector>
@@ -36,26 +37,6 @@ struct MeasureSpec {
   double margin = 0.2;
 };
 
-/// One ejected grain, with its velocity when it lost its last contact.
-struct Ejectum {
-  std::size_t grain = 0;
-  double vx = 0.0;
-  double vz = 0.0;
-  double speed = 0.0;      ///< sqrt(g d)
-  double angle_deg = 0.0;  ///< from the horizontal
-  double launch_time = 0.0;  ///< since the impact started, sqrt(d/g)
-};
-
-struct ImpactOutcome {
-  bool rebound = false;          ///< the impactor left the bed upward and rose clear of it
-  double e = 0.0;                ///< |v_out| / |v_in| (rebounds only)
-  double e_z = 0.0;              ///< v_out,z / |v_in,z| (rebounds only)
-  double rebound_angle_deg = 0.0;
-  std::vector<Ejectum> ejecta;
-  double end_time = 0.0;         ///< when the run stopped, sqrt(d/g)
-  bool ended_early = false;      ///< the outcome was fixed before max_time
-};
-
 /// Shoots the impactor onto a copy of `bed` (a relaxed packing, at rest) and measures the outcome.
 /// The impactor starts clear of every grain on the straight line through (x, local surface) at the
 /// impact angle. The run ends once the outcome is fixed: the impactor either in free flight upward
@@ -63,7 +44,7 @@ struct ImpactOutcome {
 /// and every bed grain either counted as ejected (in free flight upward with a peak above its
 /// reference height + rise),
 /// or settled (energy bound above), or out of the box; or at max_time.
-ImpactOutcome run_impact(const dem::World& bed, const ImpactSpec& impact, const MeasureSpec& measure);
+results::ImpactOutcome run_impact(const dem::World& bed, const ImpactSpec& impact, const MeasureSpec& measure);
 
 }  // namespace protocol
 

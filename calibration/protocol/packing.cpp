@@ -1,6 +1,6 @@
 #include "packing.hpp"
 
-#include "random.hpp"
+#include "common/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,7 +81,7 @@ Packing build_packing(const PackingSpec& spec, const Progress& progress) {
                                                                            (pi * mean_sq / 4.0)));
   // The rain: a loose lattice of grains with random sizes, jitter and small velocities, released at
   // once above the box floor. Spacing leaves a gap around the largest grain.
-  Random rng(spec.seed);
+  common::Random rng(spec.seed);
   const double pitch = 1.1 * d_hi;
   const auto per_row = static_cast<std::size_t>(std::floor(spec.width / pitch));
   const double dx = spec.width / static_cast<double>(per_row);

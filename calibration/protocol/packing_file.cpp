@@ -109,6 +109,14 @@ void save_packing(const Packing& packing, const std::string& path) {
   std::filesystem::rename(tmp, path);
 }
 
+std::string recipe_identity(const Packing& recipe) {
+  std::string text = "seed " + std::to_string(recipe.spec.seed) + " grains " + std::to_string(recipe.spec.grains);
+  for (const auto& [name, ptr] : fields(recipe)) {
+    if (ptr != &recipe.relax_time) text += std::string(" ") + name + " " + hex(*ptr);
+  }
+  return text;
+}
+
 Packing load_packing(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw dem::Error("cannot open the packing file " + path);

@@ -15,6 +15,11 @@ void save_packing(const Packing& packing, const std::string& path);
 /// Throws dem::Error naming the file and line on a malformed or unsupported file.
 Packing load_packing(const std::string& path);
 
+/// Everything that shapes a packing made from `recipe` (its spec with the seed and grain count, its
+/// contact parameters and its cohesion; grains, bridges and relax_time are ignored), as text: the
+/// fields a packing file stores, so that a cache keyed by it can never miss one.
+std::string recipe_identity(const Packing& recipe);
+
 }  // namespace protocol
 
 #endif

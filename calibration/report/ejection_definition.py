@@ -43,7 +43,8 @@ def main():
     grains = read_packing(packing)
     mobile = [g for g in grains if not g[3]]
     os.makedirs(out, exist_ok=True)
-    shutil.copy(os.path.join(results, "campaign.toml"), out)
+    for kept_file in ("campaign.toml", "run.toml"):
+        shutil.copy(os.path.join(results, kept_file), out)
     kept = {}
     with open(os.path.join(results, "ejecta.csv"), newline="") as f, open(os.path.join(out, "ejecta.csv"), "w", newline="") as g:
         reader = csv.reader(f)

@@ -4,7 +4,7 @@
 #include "impact_options.hpp"
 #include "sweep.hpp"
 #include "table_writer.hpp"
-#include "../validate.hpp"  // format_number: the shortest text that reads back to the same double
+#include "validate.hpp"  // format_number: the shortest text that reads back to the same double
 
 #include <splash/splash.hpp>
 

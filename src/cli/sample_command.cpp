@@ -3,7 +3,7 @@
 #include "commands.hpp"
 #include "impact_options.hpp"
 
-#include "../validate.hpp"  // format_number: the shortest text that reads back to the same double
+#include "validate.hpp"  // format_number: the shortest text that reads back to the same double
 
 #include <splash/splash.hpp>
 

@@ -1,6 +1,6 @@
 #include "table_writer.hpp"
 
-#include "../validate.hpp"  // format_number: the library's shortest round-trip text for a double
+#include "validate.hpp"  // format_number: the library's shortest round-trip text for a double
 
 #include <splash/errors.hpp>
 

@@ -21,6 +21,10 @@ add_test(NAME calibration.cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_cal
                                       "${PROJECT_SOURCE_DIR}")
 set_tests_properties(calibration.cli PROPERTIES TIMEOUT 300)
 
+add_test(NAME calibration.refit_shipped COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_refit_shipped.sh"
+                                               "$<TARGET_FILE:splash_calibrate>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(calibration.refit_shipped PROPERTIES TIMEOUT 600)
+
 add_executable(test_impact test_impact.cpp)
 target_link_libraries(test_impact PRIVATE splash_protocol GTest::gtest_main)
 add_test(NAME calibration.impact COMMAND test_impact)

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # splash-calibrate as a user runs it: a tiny campaign end to end (run, fit, the model loads in the
 # splash CLI), interrupted by Ctrl-C and by kill -9 then resumed to the same bytes as an uninterrupted
-# run, bad input refused with one line and exit 2, and the shipped dem2d-dry and dem2d-moist refitted
-# from their committed results to the same laws.
+# run, bad input refused with one line and exit 2, and the wet fit of several folders over packings.
 #   test_calibrate_cli.sh SPLASH_CALIBRATE SPLASH SOURCE_DIR
 set -euo pipefail
 calibrate="$1"
@@ -83,9 +82,9 @@ grep -q "delta1" wet-report/report.md || fail "no Omega series in the wet report
 grep -q "^60,10,100,0.01," wet-eval.csv || fail "wet eval output: $(cat wet-eval.csv)"
 echo "tiny wet campaign, fit, report and evaluation: $(( $(date +%s) - start )) s"
 
-# The shipped wet model from its committed results (three packings, docs/reproduction/sec4.md),
-# without a bootstrap (the laws do not depend on it; their errors do): each packing fitted alone,
-# their spread in the errors, the seeds listed, and every law and distribution as shipped.
+# The wet fit of several folders over three packings (the committed results of dem2d-moist,
+# docs/reproduction/sec4.md), without a bootstrap: each packing fitted alone, their spread in the
+# errors, the seeds listed, and a report. (test_refit_shipped.sh checks the values against the file.)
 start=$(date +%s)
 ensemble=()
 for c in co omega threshold co-p2 threshold-p2 omega-p2 angles-p2 co-p3 threshold-p3 omega-p3 angles-p3; do
@@ -97,16 +96,7 @@ grep -q "^packing_seeds = \[1, 2, 3\]" dem2d-moist.toml || fail "the ensemble's 
 [[ $(grep -A4 "^each packing alone" ensemble.log | grep -cE "^ +[123] ") -eq 3 ]] || fail "packings: $(cat ensemble.log)"
 [[ $(awk '$1 == "A" {print $5}' ensemble.log) != "-" ]] || fail "no packings' spread in A's error: $(grep "^A " ensemble.log)"
 grep -q "^## Each packing alone" ensemble-report/report.md || fail "no packings in the report"
-laws() {  # the laws and distributions of a model file, without its provenance, comments and errors
-  sed -n '/^\[rebound\]/,/^\[range\]/p' "$1" | grep -v "^#" | sed 's/ *#.*//'
-}
-diff <(laws dem2d-moist.toml) <(laws "$source_dir/models/dem2d-moist.toml") > laws.diff ||
-  fail "dem2d-moist refitted from its results differs from the shipped file: $(cat laws.diff)"
-echo "dem2d-moist refitted from its committed results: $(( $(date +%s) - start )) s"
-"$calibrate" fit "$source_dir/results/paper-sec3-beds" -o dem2d-dry.toml --bootstrap 0 > dry-ensemble.log ||
-  fail "dry ensemble fit: $(cat dry-ensemble.log)"
-diff <(laws dem2d-dry.toml) <(laws "$source_dir/models/dem2d-dry.toml") > dry-laws.diff ||
-  fail "dem2d-dry refitted from its results differs from the shipped file: $(cat dry-laws.diff)"
+echo "the wet fit of three packings with its report: $(( $(date +%s) - start )) s"
 
 # Ctrl-C (SIGINT) while it runs, then --resume.
 "$calibrate" run --threads 1 int.toml 2> int.log &

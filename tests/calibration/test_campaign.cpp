@@ -197,7 +197,7 @@ TEST(CampaignRun, TinyCampaignEndToEnd) {
   const auto s = run(folder.string());
   EXPECT_TRUE(s.complete);
   EXPECT_EQ(s.total, 12);
-  const auto records = campaign::read_results(folder.string());
+  const auto records = results::read_results(folder.string());
   ASSERT_EQ(records.size(), 12u);
   int rebounds = 0;
   std::size_t ejecta = 0;
@@ -212,6 +212,13 @@ TEST(CampaignRun, TinyCampaignEndToEnd) {
   EXPECT_GT(rebounds, 0);
   EXPECT_GT(ejecta, 0u) << "Fr = 40 must splash";
   EXPECT_EQ(slurp(folder / "campaign.toml"), tiny_campaign(folder.string()));
+  // run.toml: what the fit needs, the campaign file that ran among it.
+  const results::RunManifest manifest = results::read_manifest(folder.string());
+  EXPECT_EQ(manifest.campaign_path, "tiny.toml");
+  EXPECT_EQ(manifest.campaign_hash, campaign::parse_campaign(tiny_campaign(folder.string()), "tiny.toml").hash);
+  ASSERT_EQ(manifest.beds.size(), 1u);
+  EXPECT_EQ(manifest.beds[0].packing, records.front().packing);
+  EXPECT_EQ(manifest.reference, "grain");  // the campaign file's default
   // A second run without --resume is refused rather than mixing runs.
   EXPECT_THROW(run(folder.string()), campaign::CampaignError);
 }
@@ -225,14 +232,16 @@ TEST(CampaignRun, CohesiveBedsSettleFromOneDryPacking) {
   text.replace(text.find("[impacts]"), 9, "[bed]\nCo = [0, 20]\nOmega = 0.01\n[impacts]");
   const campaign::CampaignSpec spec = campaign::parse_campaign(text, "wet.toml");
   EXPECT_TRUE(campaign::run_campaign(spec, {}).complete);
-  const auto wet_records = campaign::read_results(wet.string());
-  const auto dry_records = campaign::read_results(dry.string());
+  const auto wet_records = results::read_results(wet.string());
+  const auto dry_records = results::read_results(dry.string());
   ASSERT_EQ(wet_records.size(), 24u);
   for (std::size_t i = 0; i < 12; ++i) {
     EXPECT_EQ(wet_records[i].co, 0.0);
     EXPECT_EQ(wet_records[i].outcome.ejecta.size(), dry_records[i].outcome.ejecta.size()) << "impact " << i;
     EXPECT_EQ(wet_records[i].outcome.e, dry_records[i].outcome.e) << "impact " << i;
     EXPECT_EQ(wet_records[i + 12].co, 20.0);
+    EXPECT_EQ(wet_records[i].bed, 0u);
+    EXPECT_EQ(wet_records[i + 12].bed, 1u);
     EXPECT_EQ(wet_records[i + 12].seed, dry_records[i].seed) << "every bed takes the same impacts";
     EXPECT_EQ(wet_records[i + 12].x, dry_records[i].x);
   }
@@ -285,7 +294,7 @@ TEST(CampaignRun, PartsRunSeparatelyMergeIntoTheWholeCampaign) {
     part.part = k;
     part.parts = 3;
     EXPECT_TRUE(campaign::run_campaign(spec, part).complete);
-    EXPECT_EQ(campaign::read_results(campaign::part_folder(spec, k, 3)).size(), 4u);  // 12 impacts in 3 parts
+    EXPECT_EQ(results::read_results(campaign::part_folder(spec, k, 3)).size(), 4u);  // 12 impacts in 3 parts
   }
   EXPECT_EQ(campaign::merge_parts(spec, 3), 12u);
   EXPECT_EQ(slurp(split / "impacts.csv"), slurp(whole / "impacts.csv"));

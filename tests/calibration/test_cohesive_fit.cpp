@@ -2,7 +2,7 @@
 // the combined law of Eqs. 22-24, recovered from synthetic impacts drawn from known laws; and the
 // combined law's fit to this project's committed DEM results, which must not depend on the bootstrap.
 #include "fit/cohesive_fit.hpp"
-#include "campaign/results.hpp"
+#include "results/tables.hpp"
 
 #include <splash/laws.hpp>
 
@@ -23,13 +23,13 @@ struct Truth {
 
 /// The paper's design: Co from 0.1 to 1000 at Omega = 1 % and Omega from 0.01 % to 10 % at Co = 100,
 /// at 10 deg and Fr = 20 to 120, 30 impacts a point; Poisson counts about Eqs. 22-24, Gaussian rebounds.
-std::vector<campaign::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed) {
+std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   std::vector<std::pair<double, double>> beds;
   for (double co : {0.1, 1.0, 3.0, 5.0, 10.0, 30.0, 100.0, 300.0, 1000.0}) beds.push_back({co, 0.01});
   for (double omega : {1e-4, 1e-3, 3e-2, 5e-2, 0.1}) beds.push_back({100.0, omega});
-  std::vector<campaign::ImpactRecord> out;
+  std::vector<results::ImpactRecord> out;
   std::int64_t id = 0;
   for (const auto& [co, omega] : beds) {
     const auto f = splash::cohesion_factors(t.cohesion, co, omega);
@@ -39,7 +39,7 @@ std::vector<campaign::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed
         const double mean = splash::ejecta_mean_linear(t.ejecta.alpha * (1 - e * e) * f.n0_factor, fr, t.ejecta.fr_c0 * f.fr_c_factor);
         std::poisson_distribution<int> count(mean > 0.0 ? mean : 1e-12);
         for (int r = 0; r < 30; ++r) {
-          campaign::ImpactRecord rec;
+          results::ImpactRecord rec;
           rec.id = id++;
           rec.fr = fr;
           rec.theta_deg = theta;
@@ -149,9 +149,9 @@ TEST(CohesiveFit, CombinedLawOfTheDemDoesNotDependOnTheBootstrap) {
   // On seed 1's Sec. IV campaigns the combined law's least squares has several minima; started only
   // from the series' fits, whose weights include bootstrap errors, it found Fr_c0 = 23.6 without a
   // bootstrap and 15.6 with 200 refits. The fit now starts from several points and keeps the lowest.
-  std::vector<campaign::ImpactRecord> records;
+  std::vector<results::ImpactRecord> records;
   for (const char* name : {"paper-sec4-co", "paper-sec4-omega", "paper-sec4-threshold"}) {
-    auto r = campaign::read_results(std::string(SPLASH_SOURCE_DIR) + "/results/" + name);
+    auto r = results::read_results(std::string(SPLASH_SOURCE_DIR) + "/results/" + name);
     ASSERT_FALSE(r.empty()) << name;
     records.insert(records.end(), r.begin(), r.end());
   }

@@ -62,16 +62,16 @@ Omega = [0.0, 0.1]
 }
 
 /// Impacts on three beds over a grid of angles and Froude numbers, drawn from `model`.
-std::vector<campaign::ImpactRecord> draw_impacts(const splash::Model& model, int repeats, std::uint64_t seed) {
+std::vector<results::ImpactRecord> draw_impacts(const splash::Model& model, int repeats, std::uint64_t seed) {
   splash::Generator g(seed);
-  std::vector<campaign::ImpactRecord> out;
+  std::vector<results::ImpactRecord> out;
   const std::pair<double, double> beds[] = {{0.0, 0.0}, {10.0, 0.01}, {100.0, 0.01}};
   for (const auto& [co, omega] : beds) {
     const splash::Bed bed = model.bed(co, omega);
     for (double theta : {10.0, 20.0, 40.0, 60.0, 90.0}) {
       for (double fr : {5.0, 10.0, 30.0, 60.0, 100.0}) {
         for (int i = 0; i < repeats; ++i) {
-          campaign::ImpactRecord r = fit::record_of_event(bed.sample(fr, theta * deg, g), fr, theta, co, omega);
+          results::ImpactRecord r = fit::record_of_event(bed.sample(fr, theta * deg, g), fr, theta, co, omega);
           r.id = static_cast<std::int64_t>(out.size());
           out.push_back(std::move(r));
         }

@@ -4,6 +4,7 @@
 #include "fit/impact_fits.hpp"
 #include "fit/least_squares.hpp"
 #include "fit/model_writer.hpp"
+#include "results/tables.hpp"
 
 #include <splash/model.hpp>
 
@@ -24,10 +25,10 @@ struct Truth {
 
 /// Impacts at the paper's angles and Froude numbers, 50 a point: Gaussian rebound noise (sd 0.08 on
 /// e, 0.1 on e_z), Poisson ejecta counts about Eq. 10 with N0 from Eq. 11.
-std::vector<campaign::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed) {
+std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
-  std::vector<campaign::ImpactRecord> out;
+  std::vector<results::ImpactRecord> out;
   std::int64_t id = 0;
   for (double theta : {10.0, 20.0, 40.0, 60.0, 90.0}) {
     const double s = std::sin(theta * pi / 180.0);
@@ -36,7 +37,7 @@ std::vector<campaign::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed
       const double mean = t.alpha * (1.0 - e * e) * std::max(0.0, fr - t.fr_c);
       std::poisson_distribution<int> count(mean > 0.0 ? mean : 1e-12);
       for (int r = 0; r < 50; ++r) {
-        campaign::ImpactRecord rec;
+        results::ImpactRecord rec;
         rec.id = id++;
         rec.fr = fr;
         rec.theta_deg = theta;
@@ -84,7 +85,7 @@ TEST(Fit, Section3LawsRecoveredWithinTwoStandardErrors) {
 }
 
 /// The hinge's sum of squares at a threshold, its slopes in closed form: an independent brute force.
-double hinge_sum_of_squares(const std::vector<campaign::ImpactRecord>& data, double fr_c) {
+double hinge_sum_of_squares(const std::vector<results::ImpactRecord>& data, double fr_c) {
   std::map<double, std::pair<double, double>> sums;  // theta -> (sum n h, sum h^2)
   for (const auto& r : data) {
     const double h = std::max(0.0, r.fr - fr_c);
@@ -105,7 +106,7 @@ TEST(Fit, HingeThresholdIsTheGlobalMinimum) {
   // can stop in the wrong one (it did: 15.2 instead of 13.5 on paper-sec3-surface). Against a scan of
   // every threshold from 0 to 80 in steps of 0.01, on that campaign's committed results and on synthetic
   // data with a dry and a cohesive-like threshold:
-  std::vector<std::vector<campaign::ImpactRecord>> sets{campaign::read_results(SPLASH_SOURCE_DIR "/results/paper-sec3-surface")};
+  std::vector<std::vector<results::ImpactRecord>> sets{results::read_results(SPLASH_SOURCE_DIR "/results/paper-sec3-surface")};
   ASSERT_EQ(sets.front().size(), 2000u);
   for (double truth : {12.0, 45.0}) {
     Truth t;
@@ -158,7 +159,7 @@ TEST(Fit, PackingSpreadFindsPackingsThatDiffer) {
   // Four packings whose true A differs (sd 0.0258): the spread of their fits recovers it within the
   // scatter of a four-point standard deviation (a factor of two), while each fit's own se is 3x smaller.
   std::vector<fit::DryFit> packings;
-  std::vector<campaign::ImpactRecord> pooled;
+  std::vector<results::ImpactRecord> pooled;
   for (int k = 0; k < 4; ++k) {
     Truth t;
     t.A = 0.85 + 0.02 * k;
@@ -175,11 +176,27 @@ TEST(Fit, PackingSpreadFindsPackingsThatDiffer) {
   EXPECT_NEAR(ensemble.A.value, 0.88, 3.0 * ensemble.A.se_packings);
 }
 
+/// A run of one dry bed per packing seed, as run.toml gives it.
+results::RunManifest synthetic_run(const std::vector<std::uint64_t>& packings) {
+  results::RunManifest run;
+  run.campaign = "synthetic";
+  run.campaign_path = "calibration/campaigns/synthetic.toml";
+  run.campaign_hash = 0x0123456789abcdefull;
+  run.engine = "test";
+  run.reference = "surface";
+  run.box_width = run.fill_height = 40.0;
+  run.min_diameter = 0.8;
+  run.max_diameter = 1.2;
+  run.e_n = 0.88;
+  for (std::uint64_t seed : packings) run.beds.push_back({seed, 0.0, 0.0, 2e5, 1e-4, 0.5});
+  return run;
+}
+
 TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
-  const fit::DryFit f = fit::fit_dry(synthetic(Truth{}, 3), 20);
-  campaign::CampaignSpec spec = campaign::parse_campaign(
-      "schema = \"splash-campaign/1\"\nname = \"synthetic\"\n[impacts]\nFr = [5, 80]\ntheta_deg = [10, 90]\n", "synthetic.toml");
-  const std::string text = fit::dry_model_toml("dem2d-test", f, nullptr, spec, "2026-12-13");
+  const auto impacts = synthetic(Truth{}, 3);
+  const fit::DryFit f = fit::fit_dry(impacts, 20);
+  const fit::FittedRun run = fit::fitted_run("results/synthetic", synthetic_run({1}), impacts);
+  const std::string text = fit::dry_model_toml("dem2d-test", f, nullptr, run, "2026-12-13");
   const splash::Model m = splash::Model::from_toml(text, "dem2d-test.toml");
   EXPECT_EQ(m.name(), "dem2d-test");
   EXPECT_EQ(m.source().kind, "calibration");
@@ -194,10 +211,11 @@ TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
   }
   EXPECT_TRUE(has_hash);
   EXPECT_TRUE(has_kn);
+  EXPECT_NE(text.find("calibration/campaigns/synthetic.toml"), std::string::npos);  // the file that ran
+  EXPECT_NE(text.find("0123456789abcdef"), std::string::npos);
+  EXPECT_NE(text.find("splash-calibrate fit results/synthetic -o"), std::string::npos);  // the folder fitted
   // An ensemble of pours names every packing, not only the first.
-  const campaign::CampaignSpec ensemble = campaign::parse_campaign(
-      "schema = \"splash-campaign/1\"\nname = \"synthetic\"\n[packing]\nseed = [3, 1, 2]\n[impacts]\nFr = [5, 80]\n"
-      "theta_deg = [10, 90]\n", "synthetic.toml");
+  const fit::FittedRun ensemble = fit::fitted_run("results/synthetic", synthetic_run({3, 1, 2}), impacts);
   const splash::Model e = splash::Model::from_toml(fit::dry_model_toml("dem2d-test", f, nullptr, ensemble, "2026-12-13"), "e.toml");
   std::string seeds;
   for (const auto& [k, v] : e.source().details) {

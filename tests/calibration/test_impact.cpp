@@ -22,7 +22,7 @@ const dem::World& small_bed() {
   return world;
 }
 
-std::set<std::size_t> ejected(const protocol::ImpactOutcome& o) {
+std::set<std::size_t> ejected(const results::ImpactOutcome& o) {
   std::set<std::size_t> s;
   for (const auto& e : o.ejecta) s.insert(e.grain);
   return s;
@@ -30,7 +30,7 @@ std::set<std::size_t> ejected(const protocol::ImpactOutcome& o) {
 
 TEST(Impact, StrongNormalImpactSplashesAndEndsEarly) {
   protocol::MeasureSpec m;
-  const protocol::ImpactOutcome o = protocol::run_impact(small_bed(), {60.0, 90.0, 8.0, 1.0}, m);
+  const results::ImpactOutcome o = protocol::run_impact(small_bed(), {60.0, 90.0, 8.0, 1.0}, m);
   EXPECT_TRUE(o.ended_early);
   EXPECT_LT(o.end_time, m.max_time);
   EXPECT_GT(o.ejecta.size(), 5u);

@@ -86,7 +86,8 @@ TEST(ModelFile, ValidFileRoundTrips) {
   EXPECT_EQ(m.uncertainty("cohesion.beta_Frc"), 0.03);
   EXPECT_FALSE(m.uncertainty("rebound.A").has_value());
   bool has_dem = false;
-  for (const auto& [k, v] : m.source().details) has_dem = has_dem || (k == "dem.k_n" && v == "200000.0");
+  // Numbers as the shortest text that reads back to the same value (src/internal/toml.hpp).
+  for (const auto& [k, v] : m.source().details) has_dem = has_dem || (k == "dem.k_n" && v == "2e+05");
   EXPECT_TRUE(has_dem) << "provenance entries are kept";
 }
 

@@ -1,12 +1,13 @@
-// Reproducible random numbers for the protocols: std::mt19937_64 is specified bit for bit by the C++
-// standard, but the standard distributions are not, so the conversions to doubles are written here.
-#ifndef PROTOCOL_RANDOM_HPP
-#define PROTOCOL_RANDOM_HPP
+// Reproducible random numbers for the protocols, the campaign plan and the fits' bootstrap:
+// std::mt19937_64 is specified bit for bit by the C++ standard, but the standard distributions are
+// not, so the conversions to doubles are written here.
+#ifndef COMMON_RANDOM_HPP
+#define COMMON_RANDOM_HPP
 
 #include <cstdint>
 #include <random>
 
-namespace protocol {
+namespace common {
 
 class Random {
  public:
@@ -20,6 +21,6 @@ class Random {
   std::mt19937_64 engine_;
 };
 
-}  // namespace protocol
+}  // namespace common
 
 #endif

@@ -1,6 +1,4 @@
-#include "results.hpp"
-
-#include "spec.hpp"
+#include "tables.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-namespace campaign {
+namespace results {
 namespace {
 
 std::string num(double x) {
@@ -40,7 +38,7 @@ std::vector<std::string> complete_lines(const std::string& path, const char* hea
     lines.push_back(text.substr(begin, nl - begin));
   }
   if (lines.empty()) return {};
-  if (lines.front() != header) throw CampaignError(path + ": not a results file of this version (header differs)");
+  if (lines.front() != header) throw ResultsError(path + ": not a results file of this version (header differs)");
   lines.erase(lines.begin());
   return lines;
 }
@@ -50,7 +48,7 @@ void write_atomically(const std::string& path, const std::string& text) {
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
-    if (!out.flush()) throw CampaignError("cannot write " + tmp);
+    if (!out.flush()) throw ResultsError("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, path);
 }
@@ -74,7 +72,7 @@ class Row {
 
 std::string impact_row(const ImpactRecord& r) {
   const auto& o = r.outcome;
-  return std::to_string(r.id) + "," + num(r.fr) + "," + num(r.theta_deg) + "," + num(r.co) + "," + num(r.omega) + "," +
+  return std::to_string(r.id) + "," + std::to_string(r.bed) + "," + std::to_string(r.packing) + "," + num(r.fr) + "," + num(r.theta_deg) + "," + num(r.co) + "," + num(r.omega) + "," +
          num(r.x) + "," + std::to_string(r.seed) + "," + (o.rebound ? "1" : "0") + "," + num(o.e) + "," + num(o.e_z) +
          "," + num(o.rebound_angle_deg) + "," + std::to_string(o.ejecta.size()) + "," + num(o.end_time) + "," +
          (o.ended_early ? "1" : "0");
@@ -94,9 +92,11 @@ std::vector<ImpactRecord> read_results(const std::string& folder) {
   std::map<std::int64_t, std::size_t> expected_ejecta;
   for (const std::string& line : complete_lines(folder + "/impacts.csv", impacts_header)) {
     Row f(line);
-    if (f.size() != 14) continue;  // a torn line
+    if (f.size() != 16) continue;  // a torn line
     ImpactRecord r;  // the columns of impacts_header, in order
     r.id = f.integer();
+    r.bed = f.unsigned_integer();
+    r.packing = f.unsigned_integer();
     r.fr = f.real();
     r.theta_deg = f.real();
     r.co = f.real();
@@ -117,7 +117,7 @@ std::vector<ImpactRecord> read_results(const std::string& folder) {
     if (f.size() != 7) continue;
     const auto it = by_id.find(f.integer());
     if (it == by_id.end()) continue;  // its impact row never made it: the impact will be run again
-    protocol::Ejectum e;  // the columns of ejecta_header, in order
+    Ejectum e;  // the columns of ejecta_header, in order
     e.grain = f.unsigned_integer();
     e.vx = f.real();
     e.vz = f.real();
@@ -146,4 +146,4 @@ void write_results(const std::string& folder, std::vector<ImpactRecord> records)
   write_atomically(folder + "/impacts.csv", impacts);
 }
 
-}  // namespace campaign
+}  // namespace results

@@ -4,7 +4,7 @@
 #ifndef SPLASH_SRC_TOML_READER_HPP
 #define SPLASH_SRC_TOML_READER_HPP
 
-#include <toml++/toml.h>
+#include "toml.hpp"
 
 #include "validate.hpp"
 
