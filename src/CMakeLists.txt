@@ -36,6 +36,7 @@ add_library(splash_objects OBJECT
   comsalt_bound.cpp
   units.cpp
   model_file.cpp
+  model_writer.cpp
   model.cpp
   c_api.cpp
   c_api_sampling.cpp

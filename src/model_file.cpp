@@ -2,6 +2,7 @@
 // hosts never link it.
 
 #include "model_impl.hpp"
+#include "model_contents.hpp"
 #include "toml_reader.hpp"
 #include "validate.hpp"
 
@@ -21,33 +22,54 @@ bool non_negative(double x) { return x >= 0.0; }
 bool any_finite(double) { return true; }
 bool correlation(double r) { return r > -1.0 && r < 1.0; }
 
-std::string value_text(const toml::node& node) {
-  if (node.is_string()) return *node.value<std::string>();
-  std::ostringstream os;
-  if (node.is_table()) {
-    os << *node.as_table();
-  } else if (node.is_array()) {
-    os << *node.as_array();
-  } else {
-    node.visit([&](auto&& v) { os << v; });
+/// An array of one kind of value (strings, integers or floats), or nullopt.
+template <typename T>
+std::optional<std::vector<T>> array_of(const toml::array& array) {
+  std::vector<T> out;
+  for (const toml::node& item : array) {
+    const toml::value<T>* v = item.as<T>();
+    if (!v) return std::nullopt;
+    out.push_back(v->get());
   }
-  return os.str();
+  return out;
 }
 
-/// Flattens every entry of [source] but kind, citation and doi into (key path, text).
-void flatten(const toml::table& table, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+/// A provenance value: a string, number or boolean, or an array of strings, integers or numbers.
+ProvenanceValue provenance_value(const ModelReader& reader, const toml::node& node, std::string_view key) {
+  if (const auto* v = node.as_string()) return v->get();
+  if (const auto* v = node.as_integer()) return v->get();
+  if (const auto* v = node.as_floating_point()) return v->get();
+  if (const auto* v = node.as_boolean()) return v->get();
+  if (const toml::array* a = node.as_array()) {
+    if (auto strings = array_of<std::string>(*a)) return *strings;
+    if (auto integers = array_of<std::int64_t>(*a)) return *integers;
+    std::vector<double> reals;
+    for (const toml::node& item : *a) {
+      if (!item.is_number()) {
+        reader.fail(&node, key, "a provenance array holds strings or numbers of one kind");
+      }
+      reals.push_back(*item.value<double>());
+    }
+    return reals;
+  }
+  reader.fail(&node, key, "a provenance value is a string, a number, a boolean or an array of them");
+}
+
+/// Every entry of [source] but kind, citation and doi, by key path, in file order.
+void read_provenance(const ModelReader& reader, const toml::table& table, const std::string& prefix,
+                     std::vector<ProvenanceEntry>& out) {
   for (auto&& [key, node] : table) {
     const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (prefix.empty() && (key.str() == "kind" || key.str() == "citation" || key.str() == "doi")) continue;
     if (const toml::table* sub = node.as_table()) {
-      flatten(*sub, path, out);
+      read_provenance(reader, *sub, path, out);
     } else {
-      out.emplace_back(path, value_text(node));
+      out.push_back({path, provenance_value(reader, node, path)});
     }
   }
 }
 
-ModelSource read_source(ModelReader& root) {
+ModelSource read_source(ModelReader& root, std::vector<ProvenanceEntry>& provenance) {
   const toml::table* table = root.subtable("source", true);
   ModelReader reader(root.origin(), *table, "source");
   ModelSource source;
@@ -58,7 +80,8 @@ ModelSource read_source(ModelReader& root) {
   }
   source.citation = reader.string("citation");
   source.doi = reader.optional_string("doi");
-  flatten(*table, "", source.details);  // free-form provenance: any further keys are kept as written
+  read_provenance(reader, *table, "", provenance);  // free-form provenance: any further keys are kept
+  for (const ProvenanceEntry& e : provenance) source.details.emplace_back(e.path, provenance_text(e.value));
   return source;
 }
 
@@ -234,11 +257,12 @@ void read_distributions(ModelReader& root, ModelData& data) {
   }
 }
 
-CalibratedRange read_range(ModelReader& root) {
+CalibratedRange read_range(ModelReader& root, Interval& theta_deg) {
   ModelReader reader(root.origin(), *root.subtable("range", true), "range");
   CalibratedRange range;
   range.fr = reader.interval("Fr", non_negative, ">= 0");
   const Interval deg = reader.interval("theta_deg", [](double x) { return x > 0.0 && x <= 90.0; }, "in (0, 90] degrees");
+  theta_deg = deg;
   range.theta = {deg.lo * (half_pi / 90.0), deg.hi * (half_pi / 90.0)};
   range.co = reader.interval("Co", non_negative, ">= 0");
   range.omega = reader.interval("Omega", [](double x) { return x >= 0.0 && x < 1.0; }, "in [0, 1) (a mass fraction)");
@@ -326,7 +350,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.name = root.string("name");
   if (data.name.empty()) root.fail(root.find("name"), "name", "must not be empty");
   data.description = root.optional_string("description");
-  data.source = read_source(root);
+  data.source = read_source(root, data.provenance);
   data.rebound = read_rebound(root);
   data.ejecta = read_ejecta(root);
   data.cohesion = read_cohesion(root);
@@ -344,7 +368,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
       data.inv_count_shape = 1.0 / data.distributions->count_shape;
     }
   }
-  data.range = read_range(root);
+  data.range = read_range(root, data.range_theta_deg);
   // The mean restitution may not exceed 1 anywhere in the calibrated range; e(theta) = A - B sin(theta)
   // is largest at the lowest angle.
   const double e_max = data.rebound.A - data.rebound.B * std::sin(data.range.theta.lo);
@@ -360,5 +384,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
                       "uncertainty"});
   return data;
 }
+
+ModelContents read_model_toml(std::string_view text, const std::string& origin) { return parse_model(text, origin); }
 
 }  // namespace splash::detail

@@ -7,6 +7,7 @@
 
 #include "draws.hpp"
 #include "kernels.hpp"
+#include "model_contents.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -21,18 +22,10 @@ namespace splash {
 
 namespace detail {
 
-/// The parameter set read from a model file: plain data, validated once at load.
-struct ModelData {
-  std::string name;
-  std::string description;
+/// The parameter set read from a model file (validated once at load), with the constants its sampler
+/// derives from it.
+struct ModelData : ModelContents {
   std::string origin;
-  ModelSource source;
-  CalibratedRange range;
-  ReboundLaw rebound;
-  EjectaLaw ejecta;
-  std::optional<CohesionLaw> cohesion;
-  std::optional<EventLaws> distributions;  ///< the [distributions] section: what sampling needs
-  std::optional<ComsaltLaws> comsalt;      ///< or COMSALT's families in its place
   bool has_distributions() const noexcept { return distributions || comsalt; }
   /// e's truncation at 0, standardised, is -1 / e_cv at every impact (e's sd is e_cv times its centre):
   /// its terms are the model's constants, computed once here instead of at every event.
@@ -47,7 +40,6 @@ struct ModelData {
   /// sqrt(1 - rho^2) of e_angle_correlation and of speed_angle_correlation: by how much an angle's sd
   /// shrinks given e or the ln speed.
   double rebound_angle_sd_given_e = 1.0, ejection_angle_sd_given_speed = 1.0;
-  std::vector<std::pair<std::string, double>> uncertainties;  ///< key path -> standard error
 };
 
 /// Parses and validates model text (TOML, schema splash-model/1). Throws ModelFileError.

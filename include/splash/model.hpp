@@ -45,7 +45,8 @@ struct ModelSource {
   std::string citation;  ///< human-readable reference or run description
   std::string doi;       ///< empty when there is none
   /// Every other entry of [source] (provenance of a calibration: tool, campaign, hash, date, DEM
-  /// parameters), flattened to "key" / "sub.key" with values as written.
+  /// parameters), flattened to "key" / "sub.key" in key order: strings as they are, numbers as the
+  /// shortest text that reads back to the same value, arrays as TOML writes them ("[ 1, 2, 3 ]").
   std::vector<std::pair<std::string, std::string>> details;
 };
 

@@ -12,3 +12,9 @@ add_executable(test_runtime
 target_link_libraries(test_runtime PRIVATE splash::splash splash::internal GTest::gtest_main)
 target_compile_definitions(test_runtime PRIVATE SPLASH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 gtest_discover_tests(test_runtime DISCOVERY_TIMEOUT 30)
+
+# The model writer against the reader: internal functions, so the static library.
+add_executable(test_model_writer test_model_writer.cpp)
+target_link_libraries(test_model_writer PRIVATE splash::splash_static splash::internal GTest::gtest_main)
+target_compile_definitions(test_model_writer PRIVATE SPLASH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(test_model_writer DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,65 @@
+// What a model file says (schema splash-model/1, docs/model-format.md), as plain data: the reader
+// (src/model_file.cpp) fills it and the writer (write_model_toml) writes it back, so the format lives in
+// one place and the calibration only assembles these values. A model adds to it the constants its
+// sampler derives (src/model_impl.hpp).
+#ifndef SPLASH_INTERNAL_MODEL_CONTENTS_HPP
+#define SPLASH_INTERNAL_MODEL_CONTENTS_HPP
+
+#include <splash/event.hpp>
+#include <splash/laws.hpp>
+#include <splash/model.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace splash::detail {
+
+/// A provenance value of [source]: a string, a number, a boolean, or an array of one of them.
+using ProvenanceValue = std::variant<std::string, std::int64_t, double, bool, std::vector<std::string>,
+                                     std::vector<std::int64_t>, std::vector<double>>;
+
+/// One entry of [source] besides kind, citation and doi, by its key path ("tool", "dem.k_n",
+/// "fit.ks.e"); the reader gives them in key order, table by table.
+struct ProvenanceEntry {
+  std::string path;
+  ProvenanceValue value;
+};
+
+struct ModelContents {
+  std::string name;
+  std::string description;  ///< empty: none
+  ModelSource source;       ///< kind, citation, doi; its `details` are `provenance` as text
+  std::vector<ProvenanceEntry> provenance;
+  ReboundLaw rebound;
+  EjectaLaw ejecta;
+  std::optional<CohesionLaw> cohesion;
+  std::optional<EventLaws> distributions;  ///< this project's families ([distributions], family "splash")
+  std::optional<ComsaltLaws> comsalt;      ///< or COMSALT's in their place
+  CalibratedRange range;                   ///< its theta in radians
+  Interval range_theta_deg;                ///< the same angles as the file gives them, degrees
+  /// Standard errors by key path: "ejecta.alpha", and "distributions.ejecta.ln_speed[1]" for a
+  /// predictor's coefficient.
+  std::vector<std::pair<std::string, double>> uncertainties;
+};
+
+/// Reads and checks model text (TOML, schema splash-model/1); `origin` names it in errors. Throws
+/// ModelFileError naming the file, line and key of a bad entry.
+ModelContents read_model_toml(std::string_view text, const std::string& origin);
+
+/// The text of a model file holding `contents` (TOML, written by toml++): reading it back gives the same
+/// contents. Comments are not kept: what a file must say is in its keys ([source.fit] for a fit's
+/// diagnostics).
+std::string write_model_toml(const ModelContents& contents);
+
+/// A provenance value as text: strings as they are, numbers as their shortest exact text, arrays as
+/// TOML writes them (ModelSource::details).
+std::string provenance_text(const ProvenanceValue& value);
+
+}  // namespace splash::detail
+
+#endif

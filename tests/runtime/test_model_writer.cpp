@@ -1,0 +1,92 @@
+// The model file writer (src/internal/model_contents.hpp) against the reader: every shipped model,
+// read and written again, says exactly what its file says (the same TOML tables, key for key and
+// value for value; only comments and layout differ), and loads as the same model.
+#include "model_contents.hpp"
+#include "toml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Where two TOML nodes differ ("" if nowhere). Integers and floats of one value are equal: the reader
+/// takes an integer wherever it takes a number.
+std::string difference(const toml::node& a, const toml::node& b, const std::string& path) {
+  if (a.is_number() && b.is_number()) {
+    return *a.value<double>() == *b.value<double>() ? "" : path + ": " + std::to_string(*a.value<double>()) + " != " +
+                                                                std::to_string(*b.value<double>());
+  }
+  if (a.type() != b.type()) return path + ": different types";
+  if (const toml::table* ta = a.as_table()) {
+    const toml::table& tb = *b.as_table();
+    for (auto&& [key, node] : *ta) {
+      const toml::node* other = tb.get(key.str());
+      if (!other) return path + "." + std::string(key.str()) + ": missing from the written file";
+      if (auto d = difference(node, *other, path + "." + std::string(key.str())); !d.empty()) return d;
+    }
+    for (auto&& [key, node] : tb) {
+      if (!ta->get(key.str())) return path + "." + std::string(key.str()) + ": not in the original";
+    }
+    return "";
+  }
+  if (const toml::array* aa = a.as_array()) {
+    const toml::array& ab = *b.as_array();
+    if (aa->size() != ab.size()) return path + ": arrays of different lengths";
+    for (std::size_t i = 0; i < aa->size(); ++i) {
+      if (auto d = difference(*aa->get(i), *ab.get(i), path + "[" + std::to_string(i) + "]"); !d.empty()) return d;
+    }
+    return "";
+  }
+  if (a.is_string()) return *a.value<std::string>() == *b.value<std::string>() ? "" : path + ": strings differ";
+  if (a.is_boolean()) return *a.value<bool>() == *b.value<bool>() ? "" : path + ": booleans differ";
+  return path + ": a value of a kind model files do not hold";
+}
+
+TEST(ModelWriter, EveryShippedModelWritesBackWhatItsFileSays) {
+  int models = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SPLASH_MODELS_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++models;
+    const std::string original = slurp(entry.path());
+    const splash::detail::ModelContents data = splash::detail::read_model_toml(original, entry.path().string());
+    const std::string written = splash::detail::write_model_toml(data);
+    EXPECT_EQ(difference(toml::parse(original), toml::parse(written), entry.path().stem().string()), "") << written;
+    // Read back, it is the same model, and writes the same text again.
+    const splash::detail::ModelContents again = splash::detail::read_model_toml(written, "written.toml");
+    EXPECT_EQ(splash::detail::write_model_toml(again), written);
+    EXPECT_EQ(again.source.details, data.source.details);
+    EXPECT_EQ(again.range.theta.lo, data.range.theta.lo);
+    EXPECT_EQ(again.range.theta.hi, data.range.theta.hi);
+  }
+  EXPECT_GE(models, 5);
+}
+
+TEST(ModelWriter, NumbersAreWrittenExactly) {
+  // The shortest text that reads back to the same double (src/internal/toml.hpp), even for values a
+  // fixed precision would round.
+  const splash::detail::ModelContents base = splash::detail::read_model_toml(slurp(SPLASH_MODELS_DIR "/ralaiarisoa2022.toml"), "r");
+  splash::detail::ModelContents c = base;
+  c.ejecta.alpha = 0.1 + 0.2;  // 0.30000000000000004
+  c.rebound.B = 1.0 / 3.0;
+  c.provenance.push_back({"fit.note", std::string("a \"quoted\" note")});
+  c.provenance.push_back({"fit.seeds", std::vector<std::int64_t>{3, 1, 2}});
+  const splash::detail::ModelContents back = splash::detail::read_model_toml(splash::detail::write_model_toml(c), "w");
+  EXPECT_EQ(back.ejecta.alpha, 0.1 + 0.2);
+  EXPECT_EQ(back.rebound.B, 1.0 / 3.0);
+  std::map<std::string, std::string> details(back.source.details.begin(), back.source.details.end());
+  EXPECT_EQ(details["fit.note"], "a \"quoted\" note");
+  EXPECT_EQ(details["fit.seeds"], "[ 3, 1, 2 ]");
+}
+
+}  // namespace
