@@ -4,7 +4,7 @@
 #include "fit/dry_fit.hpp"
 #include "fit/event_fit.hpp"
 #include "fit/least_squares.hpp"
-#include "fit/model_writer.hpp"
+#include "fit/fitted_model.hpp"
 #include "results/run_manifest.hpp"
 #include "results/tables.hpp"
 
@@ -179,8 +179,9 @@ void write_cohesive_json(const std::string& path, const std::string& model, cons
   j << "]}\n";
 }
 
-/// Writes `text` to `output` atomically, after checking that it loads as a model.
-void write_model(const std::string& text, const std::string& output) {
+/// Writes the model to `output` atomically, after checking that it loads.
+void write_model(const splash::detail::ModelContents& model, const std::string& output) {
+  const std::string text = splash::detail::write_model_toml(model);
   splash::Model::from_toml(text, output);
   {
     std::ofstream out(output + ".tmp", std::ios::binary);
@@ -296,7 +297,7 @@ int fit_dry_folder(const fit::FittedRun& run, const std::vector<results::ImpactR
                                              &fit::DryFit::fr_c, &fit::DryFit::alpha});
   const std::string name = std::filesystem::path(output).stem().string();
   const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, run.run.rise);
-  write_model(fit::dry_model_toml(name, f, events ? &*events : nullptr, run, today()), output);
+  write_model(fit::dry_model(name, f, events ? &*events : nullptr, run, today()), output);
   std::printf("%zu impacts, %zu rebounds, %d bootstrap refits; wrote %s\n", f.impacts, f.rebounds, f.bootstrap_samples,
               output.c_str());
   print_common_rows(f.A, f.B, f.A_z, f.B_z, "Fr_c", f.fr_c, f.alpha);
@@ -418,7 +419,7 @@ int fit_wet_folders(const std::vector<std::string>& results, const std::vector<f
   print_packing_laws(packings);
   const std::string name = std::filesystem::path(output).stem().string();
   const std::optional<fit::EventFit> events = fit_distributions(records, f.A, f.B, f.A_z, f.B_z, common_rise(runs));
-  write_model(fit::moist_model_toml(name, f, events ? &*events : nullptr, runs, today()), output);
+  write_model(fit::moist_model(name, f, events ? &*events : nullptr, runs, today()), output);
   std::printf("wrote %s\n", output.c_str());
   if (!report_dir.empty()) {
     std::filesystem::create_directories(report_dir);

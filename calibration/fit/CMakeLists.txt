@@ -12,7 +12,9 @@ add_library(splash_fit STATIC
   maximum_likelihood.cpp
   event_fit.cpp
   cohesive_fit.cpp
-  model_writer.cpp)
-# The rise cut's integrals are the runtime's own (src/internal), shared with its moments.
-target_link_libraries(splash_fit PUBLIC splash_results splash::splash_static Eigen3::Eigen PRIVATE PkgConfig::GSL splash::internal)
+  fitted_model.cpp)
+# The rise cut's integrals are the runtime's own (src/internal), shared with its moments; a fitted model
+# is the runtime's model file contents (src/internal/model_contents.hpp), which its writer writes.
+target_link_libraries(splash_fit PUBLIC splash_results splash::splash_static splash::internal Eigen3::Eigen
+                                 PRIVATE PkgConfig::GSL)
 target_include_directories(splash_fit PUBLIC "${PROJECT_SOURCE_DIR}/calibration")

@@ -92,7 +92,7 @@ for c in co omega threshold co-p2 threshold-p2 omega-p2 angles-p2 co-p3 threshol
 done
 "$calibrate" fit "${ensemble[@]}" -o dem2d-moist.toml --bootstrap 0 --report ensemble-report > ensemble.log ||
   fail "ensemble fit: $(cat ensemble.log)"
-grep -q "^packing_seeds = \[1, 2, 3\]" dem2d-moist.toml || fail "the ensemble's seeds: $(grep packing dem2d-moist.toml)"
+grep -qE "^ *packing_seeds = \[ 1, 2, 3 \]" dem2d-moist.toml || fail "the ensemble's seeds: $(grep packing dem2d-moist.toml)"
 [[ $(grep -A4 "^each packing alone" ensemble.log | grep -cE "^ +[123] ") -eq 3 ]] || fail "packings: $(cat ensemble.log)"
 [[ $(awk '$1 == "A" {print $5}' ensemble.log) != "-" ]] || fail "no packings' spread in A's error: $(grep "^A " ensemble.log)"
 grep -q "^## Each packing alone" ensemble-report/report.md || fail "no packings in the report"

@@ -3,7 +3,7 @@
 #include "fit/dry_fit.hpp"
 #include "fit/impact_fits.hpp"
 #include "fit/least_squares.hpp"
-#include "fit/model_writer.hpp"
+#include "fit/fitted_model.hpp"
 #include "results/tables.hpp"
 
 #include <splash/model.hpp>
@@ -196,7 +196,7 @@ TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
   const auto impacts = synthetic(Truth{}, 3);
   const fit::DryFit f = fit::fit_dry(impacts, 20);
   const fit::FittedRun run = fit::fitted_run("results/synthetic", synthetic_run({1}), impacts);
-  const std::string text = fit::dry_model_toml("dem2d-test", f, nullptr, run, "2026-12-13");
+  const std::string text = splash::detail::write_model_toml(fit::dry_model("dem2d-test", f, nullptr, run, "2026-12-13"));
   const splash::Model m = splash::Model::from_toml(text, "dem2d-test.toml");
   EXPECT_EQ(m.name(), "dem2d-test");
   EXPECT_EQ(m.source().kind, "calibration");
@@ -216,7 +216,8 @@ TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
   EXPECT_NE(text.find("splash-calibrate fit results/synthetic -o"), std::string::npos);  // the folder fitted
   // An ensemble of pours names every packing, not only the first.
   const fit::FittedRun ensemble = fit::fitted_run("results/synthetic", synthetic_run({3, 1, 2}), impacts);
-  const splash::Model e = splash::Model::from_toml(fit::dry_model_toml("dem2d-test", f, nullptr, ensemble, "2026-12-13"), "e.toml");
+  const splash::Model e = splash::Model::from_toml(
+      splash::detail::write_model_toml(fit::dry_model("dem2d-test", f, nullptr, ensemble, "2026-12-13")), "e.toml");
   std::string seeds;
   for (const auto& [k, v] : e.source().details) {
     if (k == "dem.packing_seeds") seeds = v;

@@ -14,11 +14,11 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 refitted=0
 for model in models/*.toml; do
-  grep -q '^kind = "calibration"' "$model" || continue
+  grep -qE "^kind = ['\"]calibration['\"]" "$model" || continue
   name=$(basename "$model" .toml)
-  # The refit command the model records: "splash-calibrate fit FOLDER... -o models/NAME.toml".
-  command=$(grep -m1 -oE 'splash-calibrate fit [^"]* -o models/[^ "]+\.toml' "$model") ||
-    fail "$model records no refit command"
+  # The refit command the model records ([source] refit): "splash-calibrate fit FOLDER... -o models/NAME.toml".
+  command=$(sed -n "s/^refit = ['\"]\(splash-calibrate fit .* -o models\/$name\.toml\)['\"]$/\1/p" "$model")
+  [[ -n $command ]] || fail "$model records no refit command ([source] refit)"
   read -r -a words <<< "${command#splash-calibrate }"
   words[-1]="$work/$name.toml"
   start=$(date +%s)
