@@ -40,6 +40,7 @@ add_subdirectory(calibration/dem)
 add_subdirectory(calibration/protocol)
 add_subdirectory(calibration/campaign)
 add_subdirectory(calibration/fit)
+add_subdirectory(calibration/report)
 add_subdirectory(calibration/app)
 
 if(SPLASH_BUILD_TESTS)

@@ -40,5 +40,6 @@ function(splash_forbid_link target)
 endfunction()
 
 splash_forbid_link(splash_fit splash_dem splash_protocol splash_campaign)
+splash_forbid_link(splash_report splash_dem splash_protocol splash_campaign)
 splash_forbid_link(splash_results splash_dem splash_protocol splash_campaign splash_fit)
 splash_forbid_link(splash_objects splash_dem splash_protocol splash_campaign splash_fit splash_results)

@@ -4,6 +4,7 @@
 
 #include "toml_reader.hpp"  // src/internal: the strict table reader shared with model and campaign files
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -49,6 +50,10 @@ std::uint64_t fnv1a64(const std::string& text) {
     h *= 1099511628211ull;
   }
   return h;
+}
+
+bool has_wet_beds(const RunManifest& run) {
+  return std::any_of(run.beds.begin(), run.beds.end(), [](const BedRecord& b) { return b.has_bridges(); });
 }
 
 void write_manifest(const std::string& folder, const RunManifest& run) {

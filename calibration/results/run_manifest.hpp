@@ -38,6 +38,9 @@ struct RunManifest {
   std::vector<BedRecord> beds;                   ///< in the order of the tables' bed column
 };
 
+/// Whether some bed of the run has bridges (a wet run, fitted by Sec. IV's laws).
+bool has_wet_beds(const RunManifest& run);
+
 /// Writes FOLDER/run.toml (atomically). Throws ResultsError if it cannot.
 void write_manifest(const std::string& folder, const RunManifest& run);
 /// Reads FOLDER/run.toml. Throws ResultsError naming the file, line and key of a bad entry.

@@ -30,6 +30,11 @@ target_link_libraries(test_impact PRIVATE splash_protocol GTest::gtest_main)
 add_test(NAME calibration.impact COMMAND test_impact)
 set_tests_properties(calibration.impact PROPERTIES TIMEOUT 300)
 
+add_executable(test_calibration test_calibration.cpp)
+target_link_libraries(test_calibration PRIVATE splash_fit GTest::gtest_main)
+target_compile_definitions(test_calibration PRIVATE SPLASH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_calibration DISCOVERY_TIMEOUT 30)
+
 add_executable(test_broken_power_law test_broken_power_law.cpp)
 target_link_libraries(test_broken_power_law PRIVATE splash_fit GTest::gtest_main)
 gtest_discover_tests(test_broken_power_law DISCOVERY_TIMEOUT 30)

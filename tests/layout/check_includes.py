@@ -47,7 +47,7 @@ def main():
                 if inc in private or os.path.basename(inc) in private or "src/" in inc:
                     problems.append(f"{os.path.relpath(path, root)}: includes src/ header \"{inc}\" (only src/internal/ is reachable)")
     engine = ("dem/", "protocol/", "campaign/")
-    for folder in ("calibration/fit", "calibration/results"):
+    for folder in ("calibration/fit", "calibration/results", "calibration/report"):
         for path in sources(root, folder):
             for inc in includes(path):
                 if inc.startswith(engine):

@@ -1,0 +1,87 @@
+#include "commands.hpp"
+
+#include "campaign/runner.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <tuple>
+
+namespace calibrate {
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+extern "C" void on_interrupt(int) {
+  stop_requested = true;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends at once; --resume still loses nothing
+}
+
+struct RunOptions {
+  std::string campaign;
+  bool resume = false;
+  int threads = 0;
+  std::string part;
+  bool plan_only = false;
+};
+
+/// "K/N" -> (K - 1, N).
+std::pair<int, int> parse_part(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      const int k = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
+      if (n >= 1 && k >= 1 && k <= n) return {k - 1, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw campaign::CampaignError("--part '" + text + "': expected K/N with 1 <= K <= N, e.g. 2/4");
+}
+
+int run(const RunOptions& o) {
+  const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign);
+  if (o.plan_only) {
+    std::printf("%s: %zu impacts on %zu beds, results in %s\n", spec.name.c_str(), campaign::plan(spec).size(),
+                spec.beds.size(), spec.output.c_str());
+    for (const auto& line : campaign::describe_beds(spec)) std::printf("%s\n", line.c_str());
+    return 0;
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  campaign::RunOptions options;
+  options.resume = o.resume;
+  options.threads = o.threads;
+  options.stop = &stop_requested;
+  options.log = [](const std::string& line) { std::cerr << line << std::endl; };
+  if (!o.part.empty()) std::tie(options.part, options.parts) = parse_part(o.part);
+  const campaign::RunSummary s = campaign::run_campaign(spec, options);
+  if (s.complete) {
+    std::cerr << spec.name << ": complete, " << s.total << " impacts (" << s.done_now << " run now in "
+              << static_cast<long>(s.wall_seconds) << " s); results in "
+              << campaign::part_folder(spec, options.part, options.parts) << "\n";
+    return 0;
+  }
+  std::cerr << spec.name << ": stopped with " << s.done_before + s.done_now << " of " << s.total
+            << " impacts done; run again with --resume to complete it\n";
+  return 130;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a campaign: build or reuse its packing, then its impacts on all cores");
+  cmd->add_option("CAMPAIGN", o->campaign, "Campaign file (TOML, docs/calibration.md)")->required();
+  cmd->add_flag("--resume", o->resume, "Complete the results already in the output folder");
+  cmd->add_option("--threads", o->threads, "Worker threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->footer("Ctrl-C stops after the impacts in progress; nothing is lost: run again with --resume.");
+  cmd->add_flag("--plan", o->plan_only, "Print the beds (cohesion, stiffness, step) and the impact count, and run nothing");
+  cmd->add_option("--part", o->part, "Run only part K of N (impacts with id % N == K - 1), for several processes or machines");
+  cmd->callback([o, &status] { status = run(*o); });
+}
+
+}  // namespace calibrate
