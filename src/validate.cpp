@@ -4,6 +4,7 @@
 
 #include <array>
 #include <charconv>
+#include <numbers>
 
 namespace splash::detail {
 
@@ -33,7 +34,7 @@ void check_angle(double theta, std::string_view name, std::ptrdiff_t index) {
   if (valid_angle(theta)) return;
   // Name the angle in degrees too: the commonest mistake is passing degrees where radians are expected.
   const std::string rule = "the impact angle must be in (0, pi/2] radians, i.e. (0, 90] degrees (" +
-                           format_number(theta * 180.0 / 3.14159265358979323846) + " deg given)";
+                           format_number(theta * 180.0 / std::numbers::pi) + " deg given)";
   throw_invalid(name, index, theta, rule);
 }
 

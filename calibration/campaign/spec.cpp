@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 namespace campaign {
@@ -110,12 +111,12 @@ double round_up_2(double x) {
 
 }  // namespace
 
-double minimum_stiffness(double co) { return min_stiffness_ratio * co / 3.14159265358979323846; }
+double minimum_stiffness(double co) { return min_stiffness_ratio * co / std::numbers::pi; }
 
-double stiffness_ratio(double k_n, double co) { return k_n * 3.14159265358979323846 / co; }
+double stiffness_ratio(double k_n, double co) { return k_n * std::numbers::pi / co; }
 
 double default_dt(double k_n, double min_diameter, double density) {
-  const double m = density * 3.14159265358979323846 * std::pow(min_diameter, 3) / 6.0;
+  const double m = density * std::numbers::pi * std::pow(min_diameter, 3) / 6.0;
   const double dt = dem::contact_time(k_n, m) / 25.0;
   const double scale = std::pow(10.0, std::floor(std::log10(dt)));
   return std::floor(dt / scale) * scale;

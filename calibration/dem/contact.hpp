@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace dem {
 
@@ -13,7 +14,7 @@ namespace dem {
 /// zeta = -ln e_n / sqrt(pi^2 + ln^2 e_n).
 inline double damping_ratio(double e_n) {
   const double l = std::log(e_n);
-  return -l / std::sqrt(3.14159265358979323846 * 3.14159265358979323846 + l * l);
+  return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
 }
 
 /// Dashpot coefficient of a pair of reduced mass m_eff: gamma_n = 2 zeta sqrt(m_eff k_n), so that a
@@ -40,7 +41,7 @@ inline double tangential_force(double gamma_t, double mu, double f_n, double v_t
 inline double capillary_force(double f_max, double v_l, double d_star, double rupture, double gap) {
   if (gap <= 0.0) return f_max;
   if (gap > rupture) return 0.0;
-  return f_max * (1.0 - 1.0 / std::sqrt(1.0 + v_l / (3.14159265358979323846 * d_star * gap * gap)));
+  return f_max * (1.0 - 1.0 / std::sqrt(1.0 + v_l / (std::numbers::pi * d_star * gap * gap)));
 }
 
 }  // namespace dem

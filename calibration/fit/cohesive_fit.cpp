@@ -7,13 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 
 namespace fit {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 
 /// The paper's values, kept for what the campaigns cannot constrain (and used as starting points).
 const splash::CohesionLaw paper_cohesion{};

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <tuple>
 
 namespace fit {
-double sin_deg(double deg) { return std::sin(deg * 3.14159265358979323846 / 180.0); }
+double sin_deg(double deg) { return std::sin(deg * std::numbers::pi / 180.0); }
 
 Impacts all_of(const std::vector<results::ImpactRecord>& records) {
   Impacts out;

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace protocol {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 
 /// Height of the bed surface at abscissa x: the highest point of any mobile grain above x.
 double surface_at(const dem::World& world, double x) {

@@ -39,10 +39,14 @@ SPLASH_API double cohesion_number(double surface_tension, double grain_density, 
 /// The dimensionless groups of an SI impact (Fr, theta, Co, Omega), validated as above.
 SPLASH_API Impact to_dimensionless(const ImpactSI& si);
 
+/// pi, for hosts that compile these headers as C++17 (no std::numbers); the library's own code uses
+/// std::numbers::pi, the same double.
+inline constexpr double pi = 3.14159265358979323846;
+
 /// Degrees to radians, for angles given the way the paper gives them.
-inline constexpr double radians(double degrees) { return degrees * (3.14159265358979323846 / 180.0); }
+inline constexpr double radians(double degrees) { return degrees * (pi / 180.0); }
 /// Radians to degrees.
-inline constexpr double degrees(double radians) { return radians * (180.0 / 3.14159265358979323846); }
+inline constexpr double degrees(double radians) { return radians * (180.0 / pi); }
 
 }  // namespace splash
 

@@ -7,6 +7,7 @@
 
 #include <iostream>
 #include <memory>
+#include <numbers>
 
 namespace splash::cli {
 namespace {
@@ -39,7 +40,7 @@ void run_models(const ModelsOptions& o) {
     const CalibratedRange& r = m.range();
     table.add_row({m.name(), m.source().kind, std::string(m.cohesion_law() ? "yes" : "no"),
                    std::string(m.event_laws() ? "yes" : (m.comsalt_laws() ? "comsalt" : "no")), interval_text(r.fr),
-                   interval_text(r.theta, 180.0 / 3.14159265358979323846), interval_text(r.co), interval_text(r.omega),
+                   interval_text(r.theta, 180.0 / std::numbers::pi), interval_text(r.co), interval_text(r.omega),
                    m.source().doi.empty() ? std::string("-") : m.source().doi, m.origin(), m.source().citation});
   }
   table.write(std::cout, format);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 
 namespace splash::detail {
 
@@ -43,8 +44,8 @@ inline SinCos sincos_reduced(double x) {
 
 // pi/2 and pi rounded to double, and their remainders: a reduction a - pi/2_hi or pi_hi - a is exact
 // where it is used (Sterbenz), and adding the remainder keeps the reduced angle to its last bit.
-constexpr double pi_2_hi = 1.5707963267948966, pi_2_lo = 6.123233995736766e-17;
-constexpr double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
+constexpr double pi_2_hi = std::numbers::pi / 2.0, pi_2_lo = 6.123233995736766e-17;
+constexpr double pi_hi = std::numbers::pi, pi_lo = 1.2246467991473532e-16;
 
 /// sin(theta) for an impact angle theta in [0, pi/2], within 1 ulp of the correctly rounded value
 /// (tests/runtime/test_kernels.cpp checks it against libm): pi/2 - theta above pi/4.
@@ -195,8 +196,7 @@ inline CohesionFactors cohesion(const CohesionLaw& law, double co, double omega)
 
 /// Eq. 7 solved for V_l / d^3.
 inline double bridge_volume(const EnergeticEstimate& est, double omega) {
-  constexpr double pi = 3.14159265358979323846;
-  return omega * (pi / 6.0) * est.density_ratio / (0.5 * est.bridges_per_grain);
+  return omega * (std::numbers::pi / 6.0) * est.density_ratio / (0.5 * est.bridges_per_grain);
 }
 
 /// n xi Co / (2 d) of Eq. 31: the energy to break a surface grain's n bonds over the dry threshold's.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <string>
 #include <string_view>
 
@@ -12,7 +13,7 @@ namespace splash::detail {
 
 /// pi/2, and the largest angle accepted as a normal impact: a few ulps of slack so that an angle
 /// converted from 90 degrees is never refused for rounding.
-inline constexpr double half_pi = 1.57079632679489661923;
+inline constexpr double half_pi = std::numbers::pi / 2.0;
 inline constexpr double max_angle = half_pi * (1.0 + 1e-14);
 
 /// Shortest decimal text that reads back to the same double ("nan", "inf" for those).

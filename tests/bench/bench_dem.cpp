@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 namespace {
@@ -91,7 +92,7 @@ BENCHMARK(BM_Quiescent)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->MinTime(
 
 void BM_QuiescentBridges(benchmark::State& state) {
   dem::Parameters p = bench_params();
-  p.surface_tension = 10.0 / 3.14159265358979323846;  // Co = 10
+  p.surface_tension = 10.0 / std::numbers::pi;  // Co = 10
   p.bridge_volume = 6.545e-3;                         // Omega = 1 %
   dem::World world(p, tiled(static_cast<int>(state.range(0))));
   world.set_bridges_forming(true);
@@ -109,7 +110,7 @@ void BM_ImpactFr80(benchmark::State& state) {
   std::vector<dem::Grain> grains = tiled(1);
   double top = 0.0;
   for (const auto& g : grains) top = std::max(top, g.fixed ? 0.0 : g.z);
-  const double theta = 30.0 * 3.14159265358979323846 / 180.0;
+  const double theta = 30.0 * std::numbers::pi / 180.0;
   grains.push_back({20.0, top + 2.0, 80.0 * std::cos(theta), -80.0 * std::sin(theta), 0.0, 1.0, false});
   std::int64_t rebuilds = 0;
   for (auto _ : state) {

@@ -7,11 +7,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace {
 
-constexpr double theta = 12.0 * 3.14159265358979323846 / 180.0;
+constexpr double theta = 12.0 * std::numbers::pi / 180.0;
 
 /// The Froude number at which the bed ejects `n` grains on average at `theta` (Eq. 10 inverted).
 double froude_for(const splash::Bed& bed, double n) { return bed.fr_c() + n / bed.ejecta(bed.fr_c() + 1.0, theta).n0; }

@@ -3,7 +3,7 @@ target_link_libraries(test_packing PRIVATE splash_protocol GTest::gtest_main)
 # One process for the whole file, so that the 40 d packing (about 1,600 grains poured and relaxed,
 # some 40 s on one core) is built once and shared by the tests that measure it.
 add_test(NAME calibration.packing COMMAND test_packing)
-set_tests_properties(calibration.packing PROPERTIES TIMEOUT 900)
+set_tests_properties(calibration.packing PROPERTIES TIMEOUT 900 LABELS slow)
 
 add_executable(test_campaign test_campaign.cpp)
 target_link_libraries(test_campaign PRIVATE splash_campaign GTest::gtest_main)
@@ -19,11 +19,11 @@ gtest_discover_tests(test_fit DISCOVERY_TIMEOUT 30)
 add_test(NAME calibration.cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_cli.sh"
                                       "$<TARGET_FILE:splash_calibrate>" "$<TARGET_FILE:splash_cli>"
                                       "${PROJECT_SOURCE_DIR}")
-set_tests_properties(calibration.cli PROPERTIES TIMEOUT 300)
+set_tests_properties(calibration.cli PROPERTIES TIMEOUT 300 LABELS slow)
 
 add_test(NAME calibration.refit_shipped COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_refit_shipped.sh"
                                                "$<TARGET_FILE:splash_calibrate>" "${PROJECT_SOURCE_DIR}")
-set_tests_properties(calibration.refit_shipped PROPERTIES TIMEOUT 600)
+set_tests_properties(calibration.refit_shipped PROPERTIES TIMEOUT 600 LABELS slow)
 
 add_executable(test_impact test_impact.cpp)
 target_link_libraries(test_impact PRIVATE splash_protocol GTest::gtest_main)
@@ -55,3 +55,6 @@ gtest_discover_tests(test_family_fit DISCOVERY_TIMEOUT 30)
 add_executable(test_event_fit test_event_fit.cpp)
 target_link_libraries(test_event_fit PRIVATE splash_fit GTest::gtest_main)
 gtest_discover_tests(test_event_fit DISCOVERY_TIMEOUT 30)
+# Every test here is labelled calibration; the three that take most of a minute are also slow
+# (ctest -LE slow leaves them out).
+set_property(DIRECTORY PROPERTY LABELS calibration)

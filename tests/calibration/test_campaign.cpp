@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <regex>
 #include <sstream>
 
@@ -91,7 +92,7 @@ TEST(CampaignFile, DefaultsAreThePapers) {
   EXPECT_EQ(c.beds[0].dt, 1e-4);
   EXPECT_EQ(c.measure.rise, 1.0);
   EXPECT_EQ(c.output, "results/d");
-  EXPECT_EQ(campaign::default_dt(2e6, 0.8, 6.0 / 3.14159265358979323846), 4e-5);
+  EXPECT_EQ(campaign::default_dt(2e6, 0.8, 6.0 / std::numbers::pi), 4e-5);
 }
 
 TEST(CampaignFile, StiffnessRuleOfAppendixA) {
@@ -103,7 +104,7 @@ TEST(CampaignFile, StiffnessRuleOfAppendixA) {
   EXPECT_EQ(chosen.beds[0].k_n, 2e5);  // the default already satisfies K >= 5e3 at Co = 10
   EXPECT_EQ(chosen.beds[0].dt, 1e-4);
   EXPECT_EQ(chosen.beds[1].k_n, 1.6e6);  // raised, rounded up to two digits
-  EXPECT_EQ(chosen.beds[1].dt, campaign::default_dt(1.6e6, 0.8, 6.0 / 3.14159265358979323846));
+  EXPECT_EQ(chosen.beds[1].dt, campaign::default_dt(1.6e6, 0.8, 6.0 / std::numbers::pi));
   EXPECT_EQ(chosen.packing.dem.k_n, 2e5);  // both settled from one dry packing poured at 2e5
   const std::string soft = head + "[bed]\nCo = 1000.0\nOmega = 0.01\nk_n = 2e5\n" + impacts;
   EXPECT_EQ(error_of(soft), "c.toml:6: bed.k_n: K = k_n / Gamma = 628.3 is below 5000 (Appendix A: a softer bed "

@@ -9,11 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 
 struct Truth {
   splash::ReboundLaw rebound{0.87, 0.72, 0.30, 0.15};

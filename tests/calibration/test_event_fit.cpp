@@ -10,12 +10,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180.0;
+constexpr double deg = std::numbers::pi / 180.0;
 
 /// `rise` (d) is the ejecta's rise cut (none if 0).
 std::string model_text(const std::string& count, double rise = 0.0) {

@@ -13,11 +13,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <random>
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 
 struct Truth {
   double A = 0.87, B = 0.72, A_z = 0.30, B_z = 0.15, fr_c = 12.0, alpha = 0.61;

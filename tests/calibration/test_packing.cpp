@@ -7,10 +7,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 
 /// The paper's box, built once for the tests that measure it.
 const protocol::Packing& bed40() {

@@ -5,3 +5,4 @@ target_compile_definitions(test_cli PRIVATE
   SPLASH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_dependencies(test_cli splash_cli)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 30)
+set_property(DIRECTORY PROPERTY LABELS runtime)

@@ -7,10 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 
 /// The clipped linear spring-dashpot: h(t) = A exp(-b t) sin(w t), force zero at
 /// tan(w t_end) = -2 b w / (w0^2 - 2 b^2); returns {restitution, contact duration} for reduced mass m.

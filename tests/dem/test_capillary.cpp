@@ -6,10 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 constexpr double v_l = 6.5e-3;  // Omega = 1 % (PHYSICS.md): V_l = 6.5e-3 d^3, xi = 0.187 d
 
 /// Eq. 3 for two grains of diameter 1 (d* = 1) with F_c^max = pi Gamma.

@@ -5,3 +5,4 @@ add_test(NAME install.find_package_and_pkg_config
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh" "${PROJECT_BINARY_DIR}"
                  "${CMAKE_CURRENT_SOURCE_DIR}/consumer")
 set_tests_properties(install.find_package_and_pkg_config PROPERTIES TIMEOUT 300)
+set_property(DIRECTORY PROPERTY LABELS hosts)

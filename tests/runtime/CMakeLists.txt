@@ -18,3 +18,5 @@ add_executable(test_model_writer test_model_writer.cpp)
 target_link_libraries(test_model_writer PRIVATE splash::splash_static splash::internal GTest::gtest_main)
 target_compile_definitions(test_model_writer PRIVATE SPLASH_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 gtest_discover_tests(test_model_writer DISCOVERY_TIMEOUT 30)
+# ctest -L runtime: the library and its CLI, in seconds.
+set_property(DIRECTORY PROPERTY LABELS runtime)

@@ -16,12 +16,13 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 namespace family_checks {
 
 inline constexpr double inf = std::numeric_limits<double>::infinity();
-inline constexpr double pi = 3.14159265358979323846;
+using std::numbers::pi;
 inline const std::vector<double> probabilities{1e-9, 1e-4, 0.01, 0.1, 0.25, 0.5, 0.75, 0.9, 0.99, 1 - 1e-4, 1 - 1e-9};
 
 /// Integral of f over [lo, hi], either end possibly infinite.

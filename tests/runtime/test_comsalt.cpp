@@ -11,12 +11,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180.0;
+constexpr double deg = std::numbers::pi / 180.0;
 
 splash::Model comsalt() { return splash::Model::builtin("kok2009").with_range_policy(splash::RangePolicy::extrapolate); }
 

@@ -17,13 +17,14 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180.0;
+constexpr double deg = std::numbers::pi / 180.0;
 
 /// A model with every feature of [distributions] switched on (negative binomial, a correlation).
 const char* const test_model = R"(schema = "splash-model/1"

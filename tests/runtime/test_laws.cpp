@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace {
 
@@ -183,7 +184,7 @@ TEST(EnergeticEstimate, Eq5And7BridgeVolumeAndRupture) {
   // Omega = 1 %: V_l = 0.01 pi 2.5 / 12 = 6.545e-3 d^3, xi = 0.187 d (PHYSICS.md).
   const splash::EnergeticEstimate est;
   const double v = splash::bridge_volume(est, 0.01);
-  EXPECT_NEAR(v, 0.01 * 3.14159265358979323846 * 2.5 / 12.0, 1e-16);
+  EXPECT_NEAR(v, 0.01 * std::numbers::pi * 2.5 / 12.0, 1e-16);
   EXPECT_NEAR(splash::rupture_distance(v), 0.18705509634091225, 1e-15);
 }
 

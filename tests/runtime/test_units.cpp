@@ -2,6 +2,7 @@
 #include <splash/splash.hpp>
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 namespace {
 
@@ -48,7 +49,7 @@ TEST(Units, InvalidSIInputsNameTheQuantityAndUnit) {
 
 TEST(Units, DegreesRadiansRoundTrip) {
   EXPECT_DOUBLE_EQ(splash::degrees(splash::radians(37.0)), 37.0);
-  EXPECT_DOUBLE_EQ(splash::radians(180.0), 3.14159265358979323846);
+  EXPECT_DOUBLE_EQ(splash::radians(180.0), std::numbers::pi);
 }
 
 }  // namespace
