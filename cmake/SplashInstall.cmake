@@ -29,15 +29,15 @@ file(RELATIVE_PATH SPLASH_PC_TO_PREFIX "/root/${CMAKE_INSTALL_LIBDIR}/pkgconfig"
 configure_file("${PROJECT_SOURCE_DIR}/cmake/splash.pc.in" "${PROJECT_BINARY_DIR}/splash.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/splash.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
 
-# The Fortran module (src/fortran): its library, module file, source and pkg-config file.
+# The Fortran module (src/bindings/fortran): its library, module file, source and pkg-config file.
 if(SPLASH_FORTRAN)
   install(TARGETS splash_fortran EXPORT splashTargets
           LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
           ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-  install(FILES "${PROJECT_BINARY_DIR}/src/fortran/modules/splash.mod"
-                "${PROJECT_BINARY_DIR}/src/fortran/modules/splash_events.mod"
+  install(FILES "${PROJECT_BINARY_DIR}/src/bindings/fortran/modules/splash.mod"
+                "${PROJECT_BINARY_DIR}/src/bindings/fortran/modules/splash_events.mod"
           DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/splash/fortran")
-  install(FILES "${PROJECT_SOURCE_DIR}/src/fortran/splash.f90" "${PROJECT_SOURCE_DIR}/src/fortran/splash_events.f90"
+  install(FILES "${PROJECT_SOURCE_DIR}/src/bindings/fortran/splash.f90" "${PROJECT_SOURCE_DIR}/src/bindings/fortran/splash_events.f90"
           DESTINATION "${CMAKE_INSTALL_DATADIR}/splash/fortran")
   configure_file("${PROJECT_SOURCE_DIR}/cmake/splash-fortran.pc.in" "${PROJECT_BINARY_DIR}/splash-fortran.pc" @ONLY)
   install(FILES "${PROJECT_BINARY_DIR}/splash-fortran.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

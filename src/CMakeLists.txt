@@ -14,7 +14,7 @@ foreach(model_file IN LISTS SPLASH_MODEL_FILES)
   string(APPEND SPLASH_BUILTIN_MODEL_ENTRIES
          "    {\"${model_name}\", \"${model_name}.toml\", R\"splash_model(${model_text})splash_model\"},\n")
 endforeach()
-configure_file(builtin_models.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp" @ONLY)
+configure_file(model/builtin_models.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp" @ONLY)
 configure_file("${PROJECT_SOURCE_DIR}/include/splash/version.hpp.in"
                "${PROJECT_BINARY_DIR}/include/splash/version.hpp" @ONLY)
 
@@ -23,23 +23,27 @@ configure_file("${PROJECT_SOURCE_DIR}/include/splash/version.hpp.in"
 find_package(Boost 1.74 REQUIRED)
 
 # ---- the library ------------------------------------------------------------------------------------
+# One folder a concept: laws/ (the formulas and their checks), model/ (models and their files),
+# distributions/ (the families and their draws), events/ (splash events: the sampler and the moments of
+# each family kind), c_api/ (the C boundary); bindings/ over the C API, cli/ over the C++ API, and
+# internal/, what the CLIs, the calibration and the tests may use (docs/architecture.md).
 add_library(splash_objects OBJECT
-  errors.cpp
-  validate.cpp
-  laws.cpp
-  distributions.cpp
-  sampling.cpp
-  event.cpp
-  ejecta_draws.cpp
-  moments.cpp
-  comsalt_moments.cpp
-  comsalt_bound.cpp
-  units.cpp
-  model_file.cpp
-  model_writer.cpp
-  model.cpp
-  c_api.cpp
-  c_api_sampling.cpp
+  laws/errors.cpp
+  laws/validate.cpp
+  laws/laws.cpp
+  laws/units.cpp
+  distributions/distributions.cpp
+  distributions/sampling.cpp
+  events/event.cpp
+  events/ejecta_draws.cpp
+  events/moments.cpp
+  events/comsalt_moments.cpp
+  events/comsalt_bound.cpp
+  model/model_file.cpp
+  model/model_writer.cpp
+  model/model.cpp
+  c_api/c_api.cpp
+  c_api/c_api_sampling.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp")
 target_include_directories(splash_objects
   PUBLIC
@@ -55,7 +59,7 @@ target_compile_definitions(splash_objects PRIVATE SPLASH_BUILDING_SHARED)
 # runtime is linked), and no FP trap semantics inside the loops, which they never rely on (the C API
 # masks traps around every call anyway). Limited to the files that hold those loops.
 # No FMA contraction, so the AVX clones of the hot loops give the same bits as the scalar path.
-set_source_files_properties(model.cpp ejecta_draws.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(model/model.cpp events/ejecta_draws.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math;-ffp-contract=off")
 
 foreach(kind IN ITEMS shared static)
   if(kind STREQUAL "shared")
@@ -92,12 +96,12 @@ add_library(splash::internal ALIAS splash_internal)
 
 # ---- the Fortran module -------------------------------------------------------------------------------
 if(SPLASH_FORTRAN)
-  add_subdirectory(fortran)
+  add_subdirectory(bindings/fortran)
 endif()
 
 # ---- the Python package --------------------------------------------------------------------------------
 if(SPLASH_PYTHON)
-  add_subdirectory(python)
+  add_subdirectory(bindings/python)
 endif()
 
 # ---- the CLI ----------------------------------------------------------------------------------------

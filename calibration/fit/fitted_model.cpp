@@ -150,7 +150,7 @@ void add_distributions(ModelContents& m, Contents& c, const EventFit& f) {
   l.ejection_angle_sd_deg = rounded(l.ejection_angle_sd_deg);
   l.speed_angle_correlation = rounded(l.speed_angle_correlation);
   l.ejecta_rise = rounded(l.ejecta_rise);
-  m.distributions = l;
+  m.families = l;
 
   c.count("fit.ejecta", f.ejecta);
   c.count("fit.ejecta_below_rise", f.ejecta_outside_rise);

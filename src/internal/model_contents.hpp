@@ -38,13 +38,18 @@ struct ModelContents {
   ReboundLaw rebound;
   EjectaLaw ejecta;
   std::optional<CohesionLaw> cohesion;
-  std::optional<EventLaws> distributions;  ///< this project's families ([distributions], family "splash")
-  std::optional<ComsaltLaws> comsalt;      ///< or COMSALT's in their place
+  /// The families of its splash events ([distributions]): none (a model of means), this project's
+  /// (family "splash") or COMSALT's (family "kok-renno-2009"). events/family_kinds.hpp dispatches on it.
+  std::variant<std::monostate, EventLaws, ComsaltLaws> families;
   CalibratedRange range;                   ///< its theta in radians
   Interval range_theta_deg;                ///< the same angles as the file gives them, degrees
   /// Standard errors by key path: "ejecta.alpha", and "distributions.ejecta.ln_speed[1]" for a
   /// predictor's coefficient.
   std::vector<std::pair<std::string, double>> uncertainties;
+
+  const EventLaws* event_laws() const noexcept { return std::get_if<EventLaws>(&families); }
+  const ComsaltLaws* comsalt_laws() const noexcept { return std::get_if<ComsaltLaws>(&families); }
+  bool has_distributions() const noexcept { return !std::holds_alternative<std::monostate>(families); }
 };
 
 /// Reads and checks model text (TOML, schema splash-model/1); `origin` names it in errors. Throws

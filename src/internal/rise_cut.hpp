@@ -11,7 +11,7 @@
 #ifndef SPLASH_SRC_RISE_CUT_HPP
 #define SPLASH_SRC_RISE_CUT_HPP
 
-#include "kernels.hpp"
+#include "elementary.hpp"
 
 #include <boost/math/quadrature/gauss.hpp>
 

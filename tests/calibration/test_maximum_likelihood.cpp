@@ -13,7 +13,7 @@ namespace {
 TEST(MaximumLikelihood, StandardErrorsSurviveSmallRoughnessOfTheLikelihood) {
   // A normal sample's (mu, ln sigma), whose standard errors are sigma / sqrt(n) and 1 / sqrt(2 n), with
   // a ripple of 1e-6 in -ln L at a scale of 1e-5 in each parameter: what the kinks and nodes of a
-  // quadrature inside a likelihood look like (the rise cut's, src/rise_cut.hpp). Differences of
+  // quadrature inside a likelihood look like (the rise cut's, src/internal/rise_cut.hpp). Differences of
   // 1e-3 of the caller's step, the Newton steps' width, saw the ripple's curvature and moved the
   // errors by percents; a tenth of a standard error does not. Bound: 1 %.
   const int n = 2000;

@@ -1,4 +1,4 @@
-! The Fortran module (src/fortran/splash.f90) as a host code uses it, built with
+! The Fortran module (src/bindings/fortran/splash.f90) as a host code uses it, built with
 ! -ffpe-trap=invalid,zero,overflow: the paper's laws (Eqs. 8-11, 22-23) at known points, batched calls
 ! equal to scalar ones, and bad input returning an error status with a message instead of a trap; and
 ! the splash events (module splash_events): the same seed the same events, every event within the

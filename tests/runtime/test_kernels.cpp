@@ -1,5 +1,5 @@
-// Internal kernels (src/kernels.hpp) whose accuracy the public laws rely on.
-#include "kernels.hpp"
+// Internal elementary functions (src/internal/elementary.hpp) whose accuracy the public laws rely on.
+#include "elementary.hpp"
 #include "validate.hpp"
 
 #include <gtest/gtest.h>

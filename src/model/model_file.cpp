@@ -246,10 +246,10 @@ void read_distributions(ModelReader& root, ModelData& data) {
   ModelReader reader(root.origin(), *table, "distributions");
   const std::string family = reader.find("family") ? reader.string("family") : "splash";
   if (family == "splash") {
-    data.distributions = read_event_laws(root, reader);
+    data.families = read_event_laws(root, reader);
     reader.reject_unknown({"family", "rebound", "ejecta"});
   } else if (family == "kok-renno-2009") {
-    data.comsalt = read_comsalt(root, reader);
+    data.families = read_comsalt(root, reader);
     reader.reject_unknown({"family", "angle_clip_deg", "rebound", "ejecta"});
   } else {
     reader.fail(reader.find("family"), "family",
@@ -355,17 +355,17 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.ejecta = read_ejecta(root);
   data.cohesion = read_cohesion(root);
   read_distributions(root, data);
-  if (data.distributions) {
-    data.e_floor = normal_end(-1.0 / data.distributions->e_cv);
-    data.min_ejecta_vz = std::sqrt(2.0 * data.distributions->ejecta_rise);
+  if (const EventLaws* laws = data.event_laws()) {
+    data.e_floor = normal_end(-1.0 / laws->e_cv);
+    data.min_ejecta_vz = std::sqrt(2.0 * laws->ejecta_rise);
     data.ln_min_ejecta_vz = std::log(data.min_ejecta_vz);
-    data.inv_ln_speed_sd = 1.0 / data.distributions->ln_speed_sd;
-    const double rho_e = data.distributions->e_angle_correlation, rho_v = data.distributions->speed_angle_correlation;
+    data.inv_ln_speed_sd = 1.0 / laws->ln_speed_sd;
+    const double rho_e = laws->e_angle_correlation, rho_v = laws->speed_angle_correlation;
     data.rebound_angle_sd_given_e = std::sqrt(1.0 - rho_e * rho_e);
     data.ejection_angle_sd_given_speed = std::sqrt(1.0 - rho_v * rho_v);
-    if (data.distributions->count == CountFamily::negative_binomial) {
-      data.count_gamma = gamma_shape(data.distributions->count_shape);
-      data.inv_count_shape = 1.0 / data.distributions->count_shape;
+    if (laws->count == CountFamily::negative_binomial) {
+      data.count_gamma = gamma_shape(laws->count_shape);
+      data.inv_count_shape = 1.0 / laws->count_shape;
     }
   }
   data.range = read_range(root, data.range_theta_deg);
@@ -379,7 +379,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
                              " exceeds 1 at the lowest calibrated angle, " +
                              format_number(data.range.theta.lo * 90.0 / half_pi) + " deg");
   }
-  data.uncertainties = read_uncertainties(root, data.cohesion.has_value(), data.distributions.has_value());
+  data.uncertainties = read_uncertainties(root, data.cohesion.has_value(), data.event_laws() != nullptr);
   root.reject_unknown({"schema", "name", "description", "source", "rebound", "ejecta", "cohesion", "distributions", "range",
                       "uncertainty"});
   return data;

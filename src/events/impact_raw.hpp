@@ -1,6 +1,6 @@
 // Raw moments of one impact's splash (E[X], E[X^2] of each quantity, with the weight that averages
-// it over impacts): what moments.cpp and comsalt_moments.cpp each compute for their families and
-// moments.cpp averages over impact speeds.
+// it over impacts): what each family kind computes (family_kinds.hpp: moments.cpp, comsalt_moments.cpp)
+// and moments.cpp averages over impact speeds.
 #ifndef SPLASH_SRC_IMPACT_RAW_HPP
 #define SPLASH_SRC_IMPACT_RAW_HPP
 
@@ -46,10 +46,6 @@ struct ImpactRaw {
   double fr_cos = 0.0, fr_sin = 0.0, energy_in = 0.0, energy_out = 0.0;  // the impact's momentum and energy
   double momentum_out_x = 0.0, momentum_out_z = 0.0;
 };
-
-/// The raw moments of one COMSALT impact (ComsaltLaws) with validated fr > 0 and mean ejecta count
-/// n_mean (comsalt_moments.cpp); its families do not depend on the impact angle.
-ImpactRaw comsalt_impact_raw(const ComsaltLaws& laws, double fr, double n_mean);
 
 }  // namespace splash::detail
 

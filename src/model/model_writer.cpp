@@ -137,8 +137,8 @@ std::string write_model_toml(const ModelContents& m) {
   section(out, "rebound", toml::table{{"A", m.rebound.A}, {"B", m.rebound.B}, {"A_z", m.rebound.A_z}, {"B_z", m.rebound.B_z}});
   section(out, "ejecta", toml::table{{"Fr_c0", m.ejecta.fr_c0}, {"alpha", m.ejecta.alpha}});
   if (m.cohesion) section(out, "cohesion", cohesion_table(*m.cohesion));
-  if (m.distributions) section(out, "distributions", event_laws_table(*m.distributions));
-  if (m.comsalt) section(out, "distributions", comsalt_table(*m.comsalt));
+  if (const EventLaws* l = m.event_laws()) section(out, "distributions", event_laws_table(*l));
+  if (const ComsaltLaws* l = m.comsalt_laws()) section(out, "distributions", comsalt_table(*l));
   section(out, "range", toml::table{{"Fr", interval(m.range.fr)},
                                     {"theta_deg", interval(m.range_theta_deg)},
                                     {"Co", interval(m.range.co)},

@@ -3,7 +3,8 @@
 #include <splash/event.hpp>
 #include <splash/laws.hpp>
 
-#include "kernels.hpp"
+#include "elementary.hpp"
+#include "law_kernels.hpp"
 #include "validate.hpp"
 
 #include <cmath>

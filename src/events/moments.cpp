@@ -9,8 +9,9 @@
 #include <splash/model.hpp>
 
 #include "event_laws.hpp"
+#include "family_kinds.hpp"
 #include "impact_raw.hpp"
-#include "model_impl.hpp"
+#include "model/model_impl.hpp"
 #include "rise_cut.hpp"
 #include "validate.hpp"
 
@@ -95,7 +96,7 @@ PairRaw rising_pair_raw(const detail::RisingPair& p, X&& x_of) {
 /// Raw moments of one impact with Fr > 0 under this project's families (EventLaws).
 ImpactRaw splash_impact_raw(const detail::ModelData& model, double chi, double fr, double theta, double n_mean) {
   ImpactRaw r;
-  const EventLaws& laws = *model.distributions;
+  const EventLaws& laws = *model.event_laws();
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
 
   // Rebound: e = e_mean + e_sd z on [0, 1] (its moments closed forms), its angle correlated with z (a
@@ -154,8 +155,7 @@ ImpactRaw splash_impact_raw(const detail::ModelData& model, double chi, double f
 ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, double theta, double n_mean) {
   ImpactRaw r;
   if (fr > 0.0) {
-    r = model.comsalt ? detail::comsalt_impact_raw(*model.comsalt, fr, n_mean)
-                      : splash_impact_raw(model, chi, fr, theta, n_mean);
+    r = detail::visit_family_kind(model, [&](const auto& kind) { return kind.raw(chi, fr, theta, n_mean); });
   }
   r.fr_cos = fr * std::cos(theta);
   r.fr_sin = fr * std::sin(theta);
@@ -260,6 +260,10 @@ SpeedVariable speed_variable(const Exponential& d) {
 }
 
 }  // namespace
+
+detail::ImpactRaw detail::SplashKind::raw(double chi, double fr, double theta, double n_mean) const {
+  return splash_impact_raw(model, chi, fr, theta, n_mean);
+}
 
 EventMoments Bed::moments(double fr, double theta) const {
   detail::require_distributions(*model_);

@@ -1,7 +1,8 @@
 // Model and Bed: loading, the calibrated-range policy, and the evaluators (scalar and batched).
 #include <splash/model.hpp>
 
-#include "kernels.hpp"
+#include "elementary.hpp"
+#include "laws/law_kernels.hpp"
 #include "model_impl.hpp"
 #include "validate.hpp"
 
@@ -219,9 +220,9 @@ const ReboundLaw& Model::rebound_law() const noexcept { return impl_->data.rebou
 const EjectaLaw& Model::ejecta_law() const noexcept { return impl_->data.ejecta; }
 std::optional<CohesionLaw> Model::cohesion_law() const { return impl_->data.cohesion; }
 const EventLaws* Model::event_laws() const noexcept {
-  return impl_->data.distributions ? &*impl_->data.distributions : nullptr;
+  return impl_->data.event_laws();
 }
-const ComsaltLaws* Model::comsalt_laws() const noexcept { return impl_->data.comsalt ? &*impl_->data.comsalt : nullptr; }
+const ComsaltLaws* Model::comsalt_laws() const noexcept { return impl_->data.comsalt_laws(); }
 bool Model::has_distributions() const noexcept { return impl_->data.has_distributions(); }
 
 std::optional<double> Model::uncertainty(std::string_view key) const {

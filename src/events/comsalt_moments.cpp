@@ -5,6 +5,7 @@
 #include "comsalt_bound.hpp"
 #include "comsalt_draws.hpp"
 #include "event_laws.hpp"
+#include "family_kinds.hpp"
 #include "impact_raw.hpp"
 #include "rise_cut.hpp"
 
@@ -51,7 +52,8 @@ AngleRaw clipped_exponential_angle(double mean, double lo, double hi) {
 
 }  // namespace
 
-ImpactRaw comsalt_impact_raw(const ComsaltLaws& laws, double fr, double n_mean) {
+// Its families do not depend on the impact angle or the bed's covariate.
+ImpactRaw ComsaltKind::raw(double, double fr, double, double n_mean) const {
   ImpactRaw r;
   const double p = comsalt_rebound_probability(laws, fr);
   r.probability = p;

@@ -3,8 +3,9 @@
 #ifndef SPLASH_SRC_EVENT_LAWS_HPP
 #define SPLASH_SRC_EVENT_LAWS_HPP
 
-#include "kernels.hpp"
-#include "model_impl.hpp"
+#include "elementary.hpp"
+#include "laws/law_kernels.hpp"
+#include "model/model_impl.hpp"
 #include "validate.hpp"
 
 #include <cmath>
@@ -72,7 +73,7 @@ inline double predict(const LinearPredictor& p, double ln_fr, double sin_theta, 
 /// For a model with distributions and an impact with Fr > 0 and theta in (0, pi/2] on a bed of
 /// cohesion covariate chi (cohesion_covariate).
 inline ImpactCentres impact_centres(const ModelData& model, double fr, double theta, double chi) {
-  const EventLaws& laws = *model.distributions;
+  const EventLaws& laws = *model.event_laws();
   const double ln_fr = std::log(fr);
   const double s = sin_impact_angle(theta);
   const double e = std::fmin(1.0, std::fmax(0.0, restitution(model.rebound, s)));

@@ -5,8 +5,9 @@
 
 #include <splash/model.hpp>
 
-#include "draws.hpp"
-#include "kernels.hpp"
+#include "distributions/draws.hpp"
+#include "elementary.hpp"
+#include "laws/law_kernels.hpp"
 #include "model_contents.hpp"
 
 #include <atomic>
@@ -26,7 +27,6 @@ namespace detail {
 /// derives from it.
 struct ModelData : ModelContents {
   std::string origin;
-  bool has_distributions() const noexcept { return distributions || comsalt; }
   /// e's truncation at 0, standardised, is -1 / e_cv at every impact (e's sd is e_cv times its centre):
   /// its terms are the model's constants, computed once here instead of at every event.
   NormalEnd e_floor;

@@ -4,12 +4,13 @@
 #include <splash/model.hpp>
 
 #include "comsalt_draws.hpp"
-#include "draws.hpp"
+#include "distributions/draws.hpp"
 #include "ejecta_draws.hpp"
 #include "event_sinks.hpp"
 #include "event_laws.hpp"
-#include "kernels.hpp"
-#include "model_impl.hpp"
+#include "family_kinds.hpp"
+#include "elementary.hpp"
+#include "model/model_impl.hpp"
 #include "validate.hpp"
 
 #include <bit>
@@ -30,7 +31,7 @@ constexpr int ejectum_draws = 64;
 template <typename Sink>
 void draw_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
                 Sink& sink) {
-  const EventLaws& laws = *model.distributions;
+  const EventLaws& laws = *model.event_laws();
   const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
   double energy = fr * fr;  // kinetic energy in units of m g d / 2
   double energy_left = 1.0;  // the fraction of it left in the bed
@@ -108,16 +109,26 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
   if (limited) sink.energy_limited();
 }
 
+}  // namespace
+
+template <typename Sink>
+void detail::SplashKind::draw(double chi, double fr, double theta, double n_mean, Generator& g, Sink& sink) const {
+  draw_event(model, chi, fr, theta, n_mean, g, sink);
+}
+
+template <typename Sink>
+void detail::ComsaltKind::draw(double, double fr, double, double n_mean, Generator& g, Sink& sink) const {
+  draw_comsalt_event(laws, fr, n_mean, g, sink);
+}
+
+namespace {
+
 /// An event of the model's family into `sink`; none for a grain at rest, which has not hit the bed.
 template <typename Sink>
 void draw_any_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
                     Sink& sink) {
   if (fr == 0.0) return;
-  if (model.comsalt) {
-    detail::draw_comsalt_event(*model.comsalt, fr, n_mean, g, sink);
-  } else {
-    draw_event(model, chi, fr, theta, n_mean, g, sink);
-  }
+  detail::visit_family_kind(model, [&](const auto& kind) { kind.draw(chi, fr, theta, n_mean, g, sink); });
 }
 
 /// The mean ejecta count of an impact whose families are asked for, after Bed::sample's checks (a
@@ -133,10 +144,10 @@ double family_count_mean(const Bed& bed, const Model::Impl& model, double fr, do
 
 EventFamilies Bed::families(double fr, double theta) const {
   const double n_mean = family_count_mean(*this, *model_, fr, theta);
-  if (model_->data.comsalt) {
+  if (model_->data.comsalt_laws()) {
     throw Error("model '" + model_->data.name + "' draws from COMSALT's families: Bed::comsalt_families gives them");
   }
-  const EventLaws& laws = *model_->data.distributions;
+  const EventLaws& laws = *model_->data.event_laws();
   const detail::ImpactCentres c = detail::impact_centres(model_->data, fr, theta, chi_);
   EventFamilies f;
   f.rebound_probability = c.rebound_probability;
@@ -156,10 +167,10 @@ EventFamilies Bed::families(double fr, double theta) const {
 
 ComsaltFamilies Bed::comsalt_families(double fr, double theta) const {
   const double n_mean = family_count_mean(*this, *model_, fr, theta);
-  if (!model_->data.comsalt) {
+  if (!model_->data.comsalt_laws()) {
     throw Error("model '" + model_->data.name + "' does not draw from COMSALT's families: Bed::families gives its own");
   }
-  const ComsaltLaws& laws = *model_->data.comsalt;
+  const ComsaltLaws& laws = *model_->data.comsalt_laws();
   constexpr double rad = detail::radians_per_degree;
   ComsaltFamilies f;
   f.rebound_probability = detail::comsalt_rebound_probability(laws, fr);

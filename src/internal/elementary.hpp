@@ -1,9 +1,9 @@
-// The formulas of the splash laws, once each, with no input checks: the public functions (laws.cpp)
-// and the model's hot loops (model.cpp) validate first and then call these.
-#ifndef SPLASH_SRC_KERNELS_HPP
-#define SPLASH_SRC_KERNELS_HPP
-
-#include <splash/laws.hpp>
+// Elementary functions written to vectorise (no calls, no branches) where libm's would be a call per
+// element: the sine of an impact angle, the sine and cosine of a sampled direction, e^x of the ejection
+// speeds, and the standard normal's density and cdf at a truncation end. Each is tested against libm
+// (tests/runtime/test_kernels.cpp); docs/performance.md says what each saved.
+#ifndef SPLASH_INTERNAL_ELEMENTARY_HPP
+#define SPLASH_INTERNAL_ELEMENTARY_HPP
 
 #include <bit>
 #include <cmath>
@@ -135,73 +135,6 @@ inline double exp_branch_free(const ExpTable& t, double x) {
   const std::uint64_t two_to_m = static_cast<std::uint64_t>((k >> 6) + 1023) << 52;  // k >> 6 floors
   // node + node (e^r - 1): the small term's rounding is a fraction of an ulp of the sum.
   return (node + node * series_minus_1) * std::bit_cast<double>(two_to_m);
-}
-
-/// Eq. 8 in terms of sin(theta).
-inline double restitution(const ReboundLaw& law, double sin_theta) { return law.A - law.B * sin_theta; }
-
-/// Eq. 9 in terms of sin(theta).
-inline double vertical_restitution(const ReboundLaw& law, double sin_theta) {
-  return law.A_z / sin_theta - law.B_z;
-}
-
-/// Eq. 11. The energy fraction 1 - e^2 is clipped at zero: a fitted Eq. 8 extrapolated below its
-/// calibrated angles may give e > 1, and a negative slope would mean negative ejecta.
-inline double slope_cohesionless(const EjectaLaw& law, double e) {
-  const double fraction = 1.0 - e * e;
-  return law.alpha * (fraction > 0.0 ? fraction : 0.0);
-}
-
-/// Eq. 10: linear above the threshold, zero below. The select is on the excess, not on the product,
-/// so that no floating-point operation is conditional and loops vectorise under -ftrapping-math.
-inline double linear_ejecta(double n0, double fr, double fr_c) {
-  const double excess = fr - fr_c;
-  return n0 * (excess > 0.0 ? excess : 0.0);
-}
-
-/// N0's critical cohesion number at Omega0: its own where the law gives one, else the law's one break.
-inline double n0_break(const CohesionLaw& law) { return law.co_c0_n0 > 0.0 ? law.co_c0_n0 : law.co_c0; }
-
-/// Eq. 24. A threshold that does not rise with Co (beta_frc = 0) leaves the break to N0's exponents
-/// (and N0's own break); with neither, Co changes nothing: no break.
-inline double critical_cohesion(const CohesionLaw& law, double omega) {
-  if (law.form == CohesionForm::effective_gravity) return 0.0;
-  if (omega <= 0.0) return std::numeric_limits<double>::infinity();
-  if (law.beta_frc > 0.0) return law.co_c0 * std::pow(omega / law.omega0, -law.delta_frc / law.beta_frc);
-  if (law.beta_n0 > 0.0) return n0_break(law) * std::pow(omega / law.omega0, -law.delta_n0 / law.beta_n0);
-  return std::numeric_limits<double>::infinity();
-}
-
-/// Eqs. 22-23, each clipped at its cohesionless value so that it is continuous at its break; or an
-/// effective gravity, whose Co need not come from liquid bridges (Omega does not enter).
-inline CohesionFactors cohesion(const CohesionLaw& law, double co, double omega) {
-  CohesionFactors out;
-  if (law.form == CohesionForm::effective_gravity) {
-    out.n0_factor = 1.0 / std::sqrt(1.0 + co);
-    out.cohesive = co > 0.0;
-    return out;
-  }
-  if (omega <= 0.0 || co <= 0.0) return out;  // no bridges, or no capillary force: cohesionless
-  const double log_co = std::log(co / law.co_c0);
-  const double log_omega = std::log(omega / law.omega0);
-  const double rise = std::exp(law.beta_frc * log_co + law.delta_frc * log_omega);
-  const bool same_law = law.beta_n0 == law.beta_frc && law.delta_n0 == law.delta_frc && n0_break(law) == law.co_c0;
-  const double log_co_n0 = n0_break(law) == law.co_c0 ? log_co : std::log(co / n0_break(law));
-  const double fall = same_law ? 1.0 / rise : std::exp(-(law.beta_n0 * log_co_n0 + law.delta_n0 * log_omega));
-  out.fr_c_factor = rise > 1.0 ? rise : 1.0;
-  out.n0_factor = fall < 1.0 ? fall : 1.0;
-  out.cohesive = rise > 1.0 || fall < 1.0;
-  return out;
-}
-
-/// Eq. 7 solved for V_l / d^3.
-inline double bridge_volume(const EnergeticEstimate& est, double omega) {
-  return omega * (std::numbers::pi / 6.0) * est.density_ratio / (0.5 * est.bridges_per_grain);
-}
-
-/// n xi Co / (2 d) of Eq. 31: the energy to break a surface grain's n bonds over the dry threshold's.
-inline double bond_energy_ratio(const EnergeticEstimate& est, double co, double omega) {
-  return est.bonds * std::cbrt(detail::bridge_volume(est, omega)) * co / 2.0;
 }
 
 }  // namespace splash::detail

@@ -4,10 +4,10 @@
 #ifndef SPLASH_SRC_COMSALT_DRAWS_HPP
 #define SPLASH_SRC_COMSALT_DRAWS_HPP
 
-#include "draws.hpp"
+#include "distributions/draws.hpp"
 #include "event_laws.hpp"
-#include "kernels.hpp"
-#include "model_impl.hpp"
+#include "elementary.hpp"
+#include "model/model_impl.hpp"
 
 #include <cmath>
 

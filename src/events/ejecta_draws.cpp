@@ -1,7 +1,7 @@
 #include "ejecta_draws.hpp"
 
-#include "draws.hpp"
-#include "kernels.hpp"
+#include "distributions/draws.hpp"
+#include "elementary.hpp"
 
 #include <bit>
 #include <cstdint>
