@@ -2,6 +2,9 @@
 
 #include "impact_fits.hpp"
 
+#include <splash/laws.hpp>
+#include <splash/units.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,9 +35,12 @@ Point fit_once(const Impacts& impacts) {
   const Eigen::LDLT<Eigen::MatrixXd> c_inv(c_n0);
   auto alpha_for = [&](double A, double B, double* variance) {
     Eigen::VectorXd x(static_cast<Eigen::Index>(k));
+    // Eq. 11 with alpha = 1 (the slope per unit alpha), e by Eq. 8, both as the runtime evaluates them.
+    const splash::ReboundLaw rebound{A, B, 0.0, 0.0};
+    const splash::EjectaLaw per_alpha{0.0, 1.0};
     for (std::size_t j = 0; j < k; ++j) {
-      const double e = A - B * sin_deg(out.angles[j]);
-      x[static_cast<Eigen::Index>(j)] = 1.0 - e * e;
+      const double e = splash::restitution_mean(rebound, splash::radians(out.angles[j]));
+      x[static_cast<Eigen::Index>(j)] = splash::ejecta_slope_cohesionless(per_alpha, e);
     }
     const Eigen::VectorXd cx = c_inv.solve(x);
     const double xcx = x.dot(cx);

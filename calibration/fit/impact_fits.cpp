@@ -2,6 +2,9 @@
 
 #include "common/random.hpp"
 
+#include <splash/laws.hpp>
+#include <splash/units.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -25,18 +28,23 @@ Impacts rebounds_of(const Impacts& impacts) {
   return out;
 }
 
+// Eqs. 8 and 9 as the runtime evaluates them (splash::restitution_mean and vertical_restitution_mean).
 Result fit_restitution(const Impacts& rebounds) {
   return least_squares({{"A", 0.8}, {"B", 0.6}}, rebounds.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
+    const splash::ReboundLaw law{p[0], p[1], 0.0, 0.0};
     for (std::size_t i = 0; i < rebounds.size(); ++i) {
-      res[static_cast<Eigen::Index>(i)] = rebounds[i]->outcome.e - (p[0] - p[1] * sin_deg(rebounds[i]->theta_deg));
+      res[static_cast<Eigen::Index>(i)] =
+          rebounds[i]->outcome.e - splash::restitution_mean(law, splash::radians(rebounds[i]->theta_deg));
     }
   });
 }
 
 Result fit_vertical_restitution(const Impacts& rebounds) {
   return least_squares({{"A_z", 0.3}, {"B_z", 0.15}}, rebounds.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
+    const splash::ReboundLaw law{0.0, 0.0, p[0], p[1]};
     for (std::size_t i = 0; i < rebounds.size(); ++i) {
-      res[static_cast<Eigen::Index>(i)] = rebounds[i]->outcome.e_z - (p[0] / sin_deg(rebounds[i]->theta_deg) - p[1]);
+      res[static_cast<Eigen::Index>(i)] =
+          rebounds[i]->outcome.e_z - splash::vertical_restitution_mean(law, splash::radians(rebounds[i]->theta_deg));
     }
   });
 }
