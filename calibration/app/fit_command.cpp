@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include "fit/calibration.hpp"
+#include "fit/cross_validation.hpp"
 #include "fit/summary.hpp"
 #include "report/report.hpp"
 #include "results/run_manifest.hpp"
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 namespace calibrate {
 namespace {
@@ -27,6 +29,7 @@ struct FitOptions {
   int bootstrap = 200;
   std::vector<std::string> checks;
   std::string report_dir;
+  bool validate = false;
 };
 
 std::string today() {
@@ -58,7 +61,12 @@ void fit(const FitOptions& o) {
   const fit::Calibration c = fit::calibrate(o.results, name, o.bootstrap, today());
   write_model(c.model, o.output);
   std::fputs(fit::summary_text(c, o.output).c_str(), stdout);
-  if (!o.report_dir.empty()) report::write_report(c, o.output, o.report_dir, o.checks);
+  std::optional<fit::CrossValidation> validation;
+  if (o.validate) {
+    validation = fit::cross_validate(c);
+    std::fputs(fit::validation_text(*validation).c_str(), stdout);
+  }
+  if (!o.report_dir.empty()) report::write_report(c, o.output, o.report_dir, o.checks, validation ? &*validation : nullptr);
 }
 
 }  // namespace
@@ -76,6 +84,8 @@ void add_fit_command(CLI::App& app, int& status) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--check", o->checks,
                   "Results folders of wet beds not fitted on: the report sets them against the fitted law (Fig. 10)");
+  cmd->add_flag("--validate", o->validate,
+                "Also refit leaving out each packing and each wet bed, and score the predictions of what was left out");
   cmd->add_option("--report", o->report_dir, "Also write figures (PNG) and a Markdown page of the fit into this folder");
   cmd->callback([o, &status] {
     fit(*o);

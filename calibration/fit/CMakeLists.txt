@@ -15,6 +15,7 @@ add_library(splash_fit STATIC
   cohesive_fit.cpp
   fitted_model.cpp
   calibration.cpp
+  cross_validation.cpp
   summary.cpp)
 # The rise cut's integrals are the runtime's own (src/internal), shared with its moments; a fitted model
 # is the runtime's model file contents (src/internal/model_contents.hpp), which its writer writes.

@@ -4,6 +4,7 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <set>
 
 namespace fit {
 namespace {
@@ -265,7 +266,94 @@ Json wet_json(const Calibration& c, const std::string& model_path) {
   return j;
 }
 
+/// The quantities a cross-validation scores, by name.
+struct Scored {
+  const char* name;
+  double PointCheck::*z;
+};
+constexpr Scored scored[] = {{"N_ej", &PointCheck::n_ej_z},
+                             {"e", &PointCheck::e_z},
+                             {"e_z", &PointCheck::ez_z},
+                             {"N_ej, the paper's law", &PointCheck::n_ej_paper_z}};
+
+bool below(const PointCheck& p) { return p.regime == Regime::below; }
+bool near(const PointCheck& p) { return p.regime == Regime::near; }
+bool far(const PointCheck& p) { return p.regime == Regime::far; }
+bool fr_20_up(const PointCheck& p) { return p.fr >= 20.0; }
+struct Subset {
+  const char* name;
+  bool (*keep)(const PointCheck&);
+};
+constexpr Subset subsets[] = {{"all", nullptr}, {"Fr >= 20", fr_20_up}, {"below threshold", below},
+                              {"near threshold", near}, {"far above", far}};
+
+void skill_rows(Text& t, const char* title, const std::vector<PointCheck>& points) {
+  if (points.empty()) return;
+  std::set<std::string> folds;
+  for (const auto& p : points) folds.insert(p.fold);
+  t.add("  %s, %zu folds, %zu points: share with |z| <= 1 / <= 2, worst |z| (points)\n", title, folds.size(), points.size());
+  t.add("    %-22s", "");
+  for (const auto& s : subsets) t.add(" %26s", s.name);
+  t.add("\n");
+  for (const auto& q : scored) {
+    t.add("    %-22s", q.name);
+    for (const auto& s : subsets) {
+      const Skill k = skill(points, q.z, s.keep);
+      if (k.points == 0) {
+        t.add(" %26s", "-");
+      } else {
+        t.add("   %4.0f %% / %4.0f %%, %5.1f (%4zu)", 100.0 * k.within_1, 100.0 * k.within_2, k.worst, k.points);
+      }
+    }
+    t.add("\n");
+  }
+}
+
+Json skill_json(const std::vector<PointCheck>& points) {
+  Json out = Json::object();
+  for (const auto& q : scored) {
+    Json by_subset = Json::object();
+    for (const auto& s : subsets) {
+      const Skill k = skill(points, q.z, s.keep);
+      by_subset[s.name] = {{"points", k.points}, {"within_1", k.within_1}, {"within_2", k.within_2}, {"worst", k.worst}};
+    }
+    out[q.name] = by_subset;
+  }
+  return out;
+}
+
+Json points_json(const std::vector<PointCheck>& points) {
+  Json out = Json::array();
+  for (const auto& p : points) {
+    out.push_back({{"fold", p.fold},           {"packing", p.packing},        {"Co", p.co},
+                   {"Omega", p.omega},         {"theta_deg", p.theta_deg},    {"Fr", p.fr},
+                   {"impacts", p.impacts},     {"rebounds", p.rebounds},      {"regime", regime_name(p.regime)},
+                   {"n_ej", p.n_ej},           {"n_ej_se", p.n_ej_se},        {"n_ej_predicted", p.n_ej_predicted},
+                   {"n_ej_paper", p.n_ej_paper}, {"e", p.e},                  {"e_se", p.e_se},
+                   {"e_predicted", p.e_predicted}, {"e_z", p.ez},             {"e_z_se", p.ez_se},
+                   {"e_z_predicted", p.ez_predicted}});
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string validation_text(const CrossValidation& v) {
+  Text t;
+  t.add("cross-validation: z = (DEM point mean - the law refitted without it) / the DEM mean's standard error\n");
+  skill_rows(t, "leave one packing out", v.leave_packing_out);
+  skill_rows(t, "leave one bed out (its packings pooled)", v.leave_bed_out);
+  if (v.leave_packing_out.empty() && v.leave_bed_out.empty()) t.add("  no folds: it needs three packings or three wet beds\n");
+  for (const auto& s : v.skipped) t.add("  skipped %s\n", s.c_str());
+  return t.str();
+}
+
+nlohmann::ordered_json validation_json(const CrossValidation& v) {
+  return {{"z", "(DEM point mean - prediction) / the DEM mean's standard error"},
+          {"leave_packing_out", {{"skill", skill_json(v.leave_packing_out)}, {"points", points_json(v.leave_packing_out)}}},
+          {"leave_bed_out", {{"skill", skill_json(v.leave_bed_out)}, {"points", points_json(v.leave_bed_out)}}},
+          {"skipped", v.skipped}};
+}
 
 std::string summary_text(const Calibration& c, const std::string& model_path) {
   Text t;

@@ -35,6 +35,10 @@ target_link_libraries(test_calibration PRIVATE splash_fit GTest::gtest_main)
 target_compile_definitions(test_calibration PRIVATE SPLASH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_calibration DISCOVERY_TIMEOUT 30)
 
+add_executable(test_cross_validation test_cross_validation.cpp)
+target_link_libraries(test_cross_validation PRIVATE splash_fit GTest::gtest_main)
+gtest_discover_tests(test_cross_validation DISCOVERY_TIMEOUT 30)
+
 add_executable(test_broken_power_law test_broken_power_law.cpp)
 target_link_libraries(test_broken_power_law PRIVATE splash_fit GTest::gtest_main)
 gtest_discover_tests(test_broken_power_law DISCOVERY_TIMEOUT 30)

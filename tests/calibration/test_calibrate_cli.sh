@@ -72,7 +72,10 @@ EOT
 start=$(date +%s)
 "$calibrate" run --plan wet.toml | grep -q "bed 18: packing seed 5, Co = 1000, Omega = 0.01, k_n = 1.6e+06" || fail "plan: $("$calibrate" run --plan wet.toml)"
 "$calibrate" run wet.toml 2> wet.log || fail "wet run: $(cat wet.log)"
-"$calibrate" fit wet -o tiny-wet.toml --bootstrap 10 --report wet-report > wet-fit.log || fail "wet fit: $(cat wet-fit.log)"
+"$calibrate" fit wet -o tiny-wet.toml --bootstrap 10 --validate --report wet-report > wet-fit.log || fail "wet fit: $(cat wet-fit.log)"
+grep -q "leave one bed out (its packings pooled), 20 folds" wet-fit.log || fail "no bed-out validation: $(grep -A8 cross-validation wet-fit.log)"
+/usr/bin/python3 -c "import json, sys; v = json.load(open('wet-report/fit.json'))['validation']; sys.exit(0 if v['leave_bed_out']['points'] else 1)" ||
+  fail "no validation points in fit.json"
 grep -q "^\[cohesion\]" tiny-wet.toml || fail "no cohesion law in the wet model"
 for fig in fig4_rebound fig5_ejecta_co fig6_threshold_co fig7_rescaled fig8_ejecta_omega fig9_threshold_omega; do
   [[ -s wet-report/$fig.png ]] || fail "no $fig in the wet report: $(ls wet-report)"

@@ -5,6 +5,7 @@
 #include "fit/least_squares.hpp"
 #include "fit/fitted_model.hpp"
 #include "results/tables.hpp"
+#include "synthetic_run.hpp"
 
 #include <splash/model.hpp>
 
@@ -175,22 +176,6 @@ TEST(Fit, PackingSpreadFindsPackingsThatDiffer) {
   EXPECT_LT(ensemble.A.se_packings, 2.0 * truth);
   EXPECT_GT(ensemble.A.se_packings, 3.0 * ensemble.A.se_fit);
   EXPECT_NEAR(ensemble.A.value, 0.88, 3.0 * ensemble.A.se_packings);
-}
-
-/// A run of one dry bed per packing seed, as run.toml gives it.
-results::RunManifest synthetic_run(const std::vector<std::uint64_t>& packings) {
-  results::RunManifest run;
-  run.campaign = "synthetic";
-  run.campaign_path = "calibration/campaigns/synthetic.toml";
-  run.campaign_hash = 0x0123456789abcdefull;
-  run.engine = "test";
-  run.reference = "surface";
-  run.box_width = run.fill_height = 40.0;
-  run.min_diameter = 0.8;
-  run.max_diameter = 1.2;
-  run.e_n = 0.88;
-  for (std::uint64_t seed : packings) run.beds.push_back({seed, 0.0, 0.0, 2e5, 1e-4, 0.5});
-  return run;
 }
 
 TEST(Fit, FittedModelFileLoadsWithItsProvenance) {

@@ -1,0 +1,179 @@
+#include "cross_validation.hpp"
+
+#include "least_squares.hpp"  // FitError
+
+#include <splash/model.hpp>
+#include <splash/units.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace fit {
+namespace {
+
+/// A point: its packing (0: pooled over packings), bed and impact.
+using Key = std::tuple<std::uint64_t, double, double, double, double>;
+
+/// Sums for a mean and its standard error.
+struct Sums {
+  std::size_t n = 0;
+  double sum = 0.0, squares = 0.0;
+  void add(double x) {
+    ++n;
+    sum += x;
+    squares += x * x;
+  }
+  double mean() const { return n > 0 ? sum / static_cast<double>(n) : std::nan(""); }
+  /// sd / sqrt(n), NaN for fewer than two values.
+  double se() const {
+    if (n < 2) return std::nan("");
+    const double m = mean(), var = std::max(0.0, (squares - static_cast<double>(n) * m * m) / static_cast<double>(n - 1));
+    return std::sqrt(var / static_cast<double>(n));
+  }
+};
+
+struct PointSums {
+  Sums n_ej, e, ez;
+};
+
+std::map<Key, PointSums> points_of(const std::vector<const results::ImpactRecord*>& records, bool pooled) {
+  std::map<Key, PointSums> out;
+  for (const auto* r : records) {
+    PointSums& p = out[{pooled ? 0 : r->packing, r->co, r->omega, r->theta_deg, r->fr}];
+    p.n_ej.add(static_cast<double>(r->outcome.ejecta.size()));
+    if (r->outcome.rebound) {
+      p.e.add(r->outcome.e);
+      p.ez.add(r->outcome.e_z);
+    }
+  }
+  return out;
+}
+
+/// (observed - predicted) / se. A point whose impacts all gave the same value (every N_ej zero below
+/// the threshold) has no spread of its own; for a count it takes the Poisson standard error of the
+/// prediction's mean, `count_se`, instead, and it agrees (z = 0) where both are equal.
+double z_of(double observed, double se, double predicted, double count_se = 0.0) {
+  if (se > 0.0) return (observed - predicted) / se;
+  if (observed == predicted) return 0.0;
+  return count_se > 0.0 ? (observed - predicted) / count_se : std::nan("");
+}
+
+/// The law refitted on `training` (no bootstrap), as the runtime evaluates it.
+splash::Model refit(const Calibration& c, const std::vector<results::ImpactRecord>& training) {
+  const splash::detail::ModelContents m = c.dry ? dry_model("fold", fit_dry(training, 0), nullptr, c.runs.front(), "")
+                                                : moist_model("fold", fit_cohesive(training, 0), nullptr, c.runs, "");
+  return splash::Model::from_toml(splash::detail::write_model_toml(m), "fold")
+      .with_range_policy(splash::RangePolicy::extrapolate);
+}
+
+void predict(const std::string& fold, const std::map<Key, PointSums>& points, const splash::Model& law,
+             const splash::Model& paper, std::vector<PointCheck>& out) {
+  for (const auto& [key, sums] : points) {
+    PointCheck p;
+    p.fold = fold;
+    std::tie(p.packing, p.co, p.omega, p.theta_deg, p.fr) = key;
+    const double theta = splash::radians(p.theta_deg);
+    const splash::EjectaMean ej = law.bed(p.co, p.omega).ejecta(p.fr, theta);
+    const splash::ReboundMean rb = law.rebound(theta);
+    p.regime = p.fr < ej.fr_c ? Regime::below : p.fr < 1.5 * ej.fr_c ? Regime::near : Regime::far;
+    p.impacts = sums.n_ej.n;
+    p.rebounds = sums.e.n;
+    p.n_ej = sums.n_ej.mean();
+    p.n_ej_se = sums.n_ej.se();
+    p.n_ej_predicted = ej.n_ej;
+    const double n = static_cast<double>(p.impacts);
+    p.n_ej_z = z_of(p.n_ej, p.n_ej_se, p.n_ej_predicted, std::sqrt(p.n_ej_predicted / n));
+    p.e = sums.e.mean();
+    p.e_se = sums.e.se();
+    p.e_predicted = rb.e;
+    p.e_z = z_of(p.e, p.e_se, p.e_predicted);
+    p.ez = sums.ez.mean();
+    p.ez_se = sums.ez.se();
+    p.ez_predicted = rb.e_z;
+    p.ez_z = z_of(p.ez, p.ez_se, p.ez_predicted);
+    p.n_ej_paper = paper.bed(p.co, p.omega).ejecta(p.fr, theta).n_ej;
+    p.n_ej_paper_z = z_of(p.n_ej, p.n_ej_se, p.n_ej_paper, std::sqrt(p.n_ej_paper / n));
+    out.push_back(p);
+  }
+}
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+}  // namespace
+
+const char* regime_name(Regime r) {
+  switch (r) {
+    case Regime::below: return "below threshold";
+    case Regime::near: return "near threshold";
+    case Regime::far: return "far above";
+  }
+  return "";
+}
+
+Skill skill(const std::vector<PointCheck>& points, double PointCheck::*z, bool (*keep)(const PointCheck&)) {
+  Skill s;
+  std::size_t one = 0, two = 0;
+  for (const auto& p : points) {
+    const double value = p.*z;
+    if (!std::isfinite(value) || (keep && !keep(p))) continue;
+    ++s.points;
+    one += std::fabs(value) <= 1.0;
+    two += std::fabs(value) <= 2.0;
+    s.worst = std::max(s.worst, std::fabs(value));
+  }
+  if (s.points > 0) {
+    s.within_1 = static_cast<double>(one) / static_cast<double>(s.points);
+    s.within_2 = static_cast<double>(two) / static_cast<double>(s.points);
+  }
+  return s;
+}
+
+CrossValidation cross_validate(const Calibration& c) {
+  CrossValidation out;
+  const splash::Model paper = splash::Model::builtin("ralaiarisoa2022").with_range_policy(splash::RangePolicy::extrapolate);
+  std::set<std::uint64_t> packings;
+  std::set<std::pair<double, double>> beds;
+  for (const auto& r : c.records) {
+    packings.insert(r.packing);
+    beds.insert({r.co, r.omega});
+  }
+  // One fold: refit on what `left_out` rejects, predict what it keeps.
+  auto fold = [&](const std::string& name, auto left_out, bool pooled, std::vector<PointCheck>& into) {
+    std::vector<results::ImpactRecord> training;
+    std::vector<const results::ImpactRecord*> test;
+    for (const auto& r : c.records) {
+      if (left_out(r)) {
+        test.push_back(&r);
+      } else {
+        training.push_back(r);
+      }
+    }
+    try {
+      predict(name, points_of(test, pooled), refit(c, training), paper, into);
+    } catch (const FitError& e) {
+      out.skipped.push_back(name + ": the refit without it failed: " + e.what());
+    }
+  };
+  if (packings.size() >= 3) {
+    for (std::uint64_t p : packings) {
+      fold("packing " + std::to_string(p), [p](const auto& r) { return r.packing == p; }, false, out.leave_packing_out);
+    }
+  }
+  if (c.wet && beds.size() >= 3) {
+    for (const auto& [co, omega] : beds) {
+      fold("bed Co = " + number(co) + ", Omega = " + number(omega),
+           [co = co, omega = omega](const auto& r) { return r.co == co && r.omega == omega; }, true, out.leave_bed_out);
+    }
+  }
+  return out;
+}
+
+}  // namespace fit

@@ -1,0 +1,91 @@
+// Cross-validation of a calibration (calibration/fit/cross_validation.hpp): the skill it reports, and
+// that leaving a packing out tells a law that holds for every packing from one that does not.
+#include "fit/cross_validation.hpp"
+#include "synthetic_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace {
+
+/// Dry impacts on `packings` packings, 40 a point at the paper's angles and Froude numbers, from Eqs.
+/// 8-11 with the paper's constants (e noise sd 0.08, Poisson counts); packing `odd` ejects `factor`
+/// times as many grains.
+fit::Calibration synthetic(int packings, std::uint64_t odd = 0, double factor = 1.0) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  fit::Calibration c;
+  std::vector<std::uint64_t> seeds;
+  std::int64_t id = 0;
+  for (int p = 1; p <= packings; ++p) {
+    seeds.push_back(static_cast<std::uint64_t>(p));
+    for (double theta : {10.0, 20.0, 40.0, 60.0, 90.0}) {
+      const double s = std::sin(theta * std::numbers::pi / 180.0);
+      const double e = 0.87 - 0.72 * s;
+      for (double fr : {5.0, 10.0, 20.0, 30.0, 40.0, 60.0, 80.0}) {
+        const double mean = (p == static_cast<int>(odd) ? factor : 1.0) * 0.61 * (1.0 - e * e) * std::max(0.0, fr - 12.0);
+        std::poisson_distribution<int> count(mean > 0.0 ? mean : 1e-12);
+        for (int r = 0; r < 40; ++r) {
+          results::ImpactRecord rec;
+          rec.id = id++;
+          rec.bed = static_cast<std::size_t>(p - 1);
+          rec.packing = static_cast<std::uint64_t>(p);
+          rec.fr = fr;
+          rec.theta_deg = theta;
+          rec.outcome.rebound = true;
+          rec.outcome.e = e + 0.08 * noise(rng);
+          rec.outcome.e_z = 0.30 / s - 0.15 + 0.1 * noise(rng);
+          rec.outcome.ejecta.resize(static_cast<std::size_t>(mean > 0.0 ? count(rng) : 0));
+          c.records.push_back(rec);
+        }
+      }
+    }
+  }
+  c.dry = fit::fit_dry(c.records, 0);
+  c.runs = {fit::fitted_run("synthetic", synthetic_run(seeds), c.records)};
+  return c;
+}
+
+TEST(CrossValidation, SkillCountsTheShareOfPointsWithinOneAndTwo) {
+  std::vector<fit::PointCheck> points(4);
+  points[0].n_ej_z = 0.5;
+  points[1].n_ej_z = -1.5;
+  points[2].n_ej_z = 3.0;
+  points[3].n_ej_z = std::nan("");  // a point without a standard error is not scored
+  const fit::Skill s = fit::skill(points, &fit::PointCheck::n_ej_z);
+  EXPECT_EQ(s.points, 3u);
+  EXPECT_DOUBLE_EQ(s.within_1, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.within_2, 2.0 / 3.0);
+  EXPECT_EQ(s.worst, 3.0);
+}
+
+TEST(CrossValidation, ALawThatHoldsOnEveryPackingPredictsTheOneLeftOut) {
+  const fit::CrossValidation v = fit::cross_validate(synthetic(3));
+  ASSERT_EQ(v.leave_packing_out.size(), 3u * 35u);  // 35 points a packing
+  EXPECT_TRUE(v.leave_bed_out.empty());             // a dry calibration has one bed
+  // z is a standard normal where the law is right (Eqs. 8-11 drawn with Poisson counts): about 95 %
+  // within 2; the refit on two packings and the count's skew allow somewhat fewer.
+  const fit::Skill n = fit::skill(v.leave_packing_out, &fit::PointCheck::n_ej_z);
+  EXPECT_GE(n.within_2, 0.85);
+  EXPECT_LT(n.worst, 4.5);
+  const fit::Skill e = fit::skill(v.leave_packing_out, &fit::PointCheck::e_z);
+  EXPECT_GE(e.within_2, 0.85);
+  EXPECT_LT(e.worst, 4.5);
+}
+
+TEST(CrossValidation, APackingThatEjectsMoreIsMissedWhenLeftOut) {
+  // Packing 2 ejects 1.6 times as many grains: the law fitted on 1 and 3 cannot predict it.
+  const fit::CrossValidation v = fit::cross_validate(synthetic(3, 2, 1.6));
+  std::vector<fit::PointCheck> odd;
+  for (const auto& p : v.leave_packing_out) {
+    if (p.packing == 2 && p.fr >= 30.0) odd.push_back(p);
+  }
+  const fit::Skill s = fit::skill(odd, &fit::PointCheck::n_ej_z);
+  EXPECT_GT(s.worst, 5.0);
+  EXPECT_LT(s.within_2, 0.5);
+}
+
+}  // namespace
