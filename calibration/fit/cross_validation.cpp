@@ -38,12 +38,14 @@ struct Sums {
 
 struct PointSums {
   Sums n_ej, e, ez;
+  std::set<std::uint64_t> packings;
 };
 
 std::map<Key, PointSums> points_of(const std::vector<const results::ImpactRecord*>& records, bool pooled) {
   std::map<Key, PointSums> out;
   for (const auto* r : records) {
     PointSums& p = out[{pooled ? 0 : r->packing, r->co, r->omega, r->theta_deg, r->fr}];
+    p.packings.insert(r->packing);
     p.n_ej.add(static_cast<double>(r->outcome.ejecta.size()));
     if (r->outcome.rebound) {
       p.e.add(r->outcome.e);
@@ -70,8 +72,16 @@ splash::Model refit(const Calibration& c, const std::vector<results::ImpactRecor
       .with_range_policy(splash::RangePolicy::extrapolate);
 }
 
+/// z with the packings' spread `sd` of one packing's mean, shrunk by the packings behind the mean.
+double band_z(double observed, double se, double predicted, double sd, std::size_t packings) {
+  const double band = sd * sd / static_cast<double>(packings);
+  const double error = std::sqrt((std::isfinite(se) ? se * se : 0.0) + band);
+  if (error > 0.0) return (observed - predicted) / error;
+  return observed == predicted ? 0.0 : std::nan("");
+}
+
 void predict(const std::string& fold, const std::map<Key, PointSums>& points, const splash::Model& law,
-             const splash::Model& paper, std::vector<PointCheck>& out) {
+             const splash::Model& paper, const PackingSpread& spread, std::vector<PointCheck>& out) {
   for (const auto& [key, sums] : points) {
     PointCheck p;
     p.fold = fold;
@@ -97,6 +107,11 @@ void predict(const std::string& fold, const std::map<Key, PointSums>& points, co
     p.ez_z = z_of(p.ez, p.ez_se, p.ez_predicted);
     p.n_ej_paper = paper.bed(p.co, p.omega).ejecta(p.fr, theta).n_ej;
     p.n_ej_paper_z = z_of(p.n_ej, p.n_ej_se, p.n_ej_paper, std::sqrt(p.n_ej_paper / n));
+    p.packings = sums.packings.size();
+    const double n_ej_error = std::isfinite(p.n_ej_se) && p.n_ej_se > 0.0 ? p.n_ej_se : std::sqrt(p.n_ej_predicted / n);
+    p.n_ej_band_z = band_z(p.n_ej, n_ej_error, p.n_ej_predicted, spread.n_ej_relative * p.n_ej_predicted, p.packings);
+    p.e_band_z = std::isfinite(p.e_se) ? band_z(p.e, p.e_se, p.e_predicted, spread.e, p.packings) : std::nan("");
+    p.ez_band_z = std::isfinite(p.ez_se) ? band_z(p.ez, p.ez_se, p.ez_predicted, spread.ez, p.packings) : std::nan("");
     out.push_back(p);
   }
 }
@@ -108,6 +123,52 @@ std::string number(double x) {
 }
 
 }  // namespace
+
+PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records) {
+  std::vector<const results::ImpactRecord*> all;
+  for (const auto& r : records) all.push_back(&r);
+  // Each point's packings' means, by (Co, Omega, theta, Fr).
+  std::map<std::tuple<double, double, double, double>, std::vector<const PointSums*>> by_point;
+  const std::map<Key, PointSums> points = points_of(all, false);
+  for (const auto& [key, sums] : points) {
+    by_point[{std::get<1>(key), std::get<2>(key), std::get<3>(key), std::get<4>(key)}].push_back(&sums);
+  }
+  // Between-packing variance less the within, summed over the points two packings or more share.
+  double n_between = 0.0, n_scale = 0.0, e_between = 0.0, ez_between = 0.0;
+  std::size_t e_points = 0;
+  PackingSpread out;
+  for (const auto& [point, packings] : by_point) {
+    if (packings.size() < 2) continue;
+    auto between = [&](Sums PointSums::*q, double& mean_of_means) {
+      Sums means;
+      double within = 0.0;
+      for (const PointSums* p : packings) {
+        means.add((p->*q).mean());
+        const double se = (p->*q).se();
+        within += std::isfinite(se) ? se * se : 0.0;
+      }
+      mean_of_means = means.mean();
+      const double k = static_cast<double>(packings.size());
+      return means.se() * means.se() * k - within / k;  // var of the means less their mean variance
+    };
+    double n_mean = 0.0, e_mean = 0.0, ez_mean = 0.0;
+    n_between += between(&PointSums::n_ej, n_mean);
+    n_scale += n_mean * n_mean;
+    ++out.points;
+    const bool rebounds = std::all_of(packings.begin(), packings.end(), [](const PointSums* p) { return p->e.n >= 2; });
+    if (rebounds) {
+      e_between += between(&PointSums::e, e_mean);
+      ez_between += between(&PointSums::ez, ez_mean);
+      ++e_points;
+    }
+  }
+  if (n_scale > 0.0) out.n_ej_relative = std::sqrt(std::max(0.0, n_between / n_scale));
+  if (e_points > 0) {
+    out.e = std::sqrt(std::max(0.0, e_between / static_cast<double>(e_points)));
+    out.ez = std::sqrt(std::max(0.0, ez_between / static_cast<double>(e_points)));
+  }
+  return out;
+}
 
 const char* regime_name(Regime r) {
   switch (r) {
@@ -138,6 +199,7 @@ Skill skill(const std::vector<PointCheck>& points, double PointCheck::*z, bool (
 
 CrossValidation cross_validate(const Calibration& c) {
   CrossValidation out;
+  out.spread = packing_spread(c.records);
   const splash::Model paper = splash::Model::builtin("ralaiarisoa2022").with_range_policy(splash::RangePolicy::extrapolate);
   std::set<std::uint64_t> packings;
   std::set<std::pair<double, double>> beds;
@@ -157,7 +219,7 @@ CrossValidation cross_validate(const Calibration& c) {
       }
     }
     try {
-      predict(name, points_of(test, pooled), refit(c, training), paper, into);
+      predict(name, points_of(test, pooled), refit(c, training), paper, packing_spread(training), into);
     } catch (const FitError& e) {
       out.skipped.push_back(name + ": the refit without it failed: " + e.what());
     }

@@ -5,7 +5,8 @@
 // mean - prediction) / the DEM mean's standard error (for a count whose impacts all gave the same
 // number, the Poisson error of the prediction): the prediction as if it had no uncertainty of its own
 // and the packings no spread, which is what a model file states today. The paper's law is scored on
-// the same points beside it.
+// the same points beside it. A second z adds the packings' spread (PackingSpread) to the error: the
+// band a model would need to state for a prediction of "a bed".
 #ifndef FIT_CROSS_VALIDATION_HPP
 #define FIT_CROSS_VALIDATION_HPP
 
@@ -34,7 +35,21 @@ struct PointCheck {
   double e = 0.0, e_se = 0.0, e_predicted = 0.0, e_z = 0.0;
   double ez = 0.0, ez_se = 0.0, ez_predicted = 0.0, ez_z = 0.0;
   double n_ej_paper = 0.0, n_ej_paper_z = 0.0;  ///< the paper's law (ralaiarisoa2022) on the same point
+  /// z with the packings' spread added to the DEM mean's error (PackingSpread of the fold's training
+  /// packings, over the sqrt of the packings a pooled point has).
+  double n_ej_band_z = 0.0, e_band_z = 0.0, ez_band_z = 0.0;
+  std::size_t packings = 1;  ///< packings behind the point's mean
 };
+
+/// How far one packing's point mean strays from the mean over packings, beyond its own standard
+/// error: sd = relative N_ej for the count, a constant for e and e_z, by the method of moments over the
+/// points that two packings or more share (the between-packing variance less the within).
+struct PackingSpread {
+  double n_ej_relative = 0.0;
+  double e = 0.0, ez = 0.0;
+  std::size_t points = 0;  ///< points it was estimated from
+};
+PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records);
 
 /// The z of one quantity over a set of points.
 struct Skill {
@@ -49,6 +64,7 @@ struct CrossValidation {
   std::vector<PointCheck> leave_packing_out;  ///< empty with fewer than three packings
   std::vector<PointCheck> leave_bed_out;      ///< wet calibrations with three beds or more
   std::vector<std::string> skipped;           ///< folds whose refit failed, and why
+  PackingSpread spread;                       ///< over every packing of the calibration
 };
 
 /// Refits `c`'s laws fold by fold (no bootstrap) and predicts what each fold left out.

@@ -11,10 +11,15 @@
 
 namespace {
 
+/// How each packing departs from the law: its ejecta times `n_ej_factor`, its e plus `e_offset`.
+struct PackingOffsets {
+  std::vector<double> n_ej_factor, e_offset;  ///< one per packing (empty: none)
+};
+
 /// Dry impacts on `packings` packings, 40 a point at the paper's angles and Froude numbers, from Eqs.
 /// 8-11 with the paper's constants (e noise sd 0.08, Poisson counts); packing `odd` ejects `factor`
-/// times as many grains.
-fit::Calibration synthetic(int packings, std::uint64_t odd = 0, double factor = 1.0) {
+/// times as many grains, and each packing departs from the law by `offsets`.
+fit::Calibration synthetic(int packings, std::uint64_t odd = 0, double factor = 1.0, const PackingOffsets& offsets = {}) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, 1.0);
   fit::Calibration c;
@@ -24,9 +29,12 @@ fit::Calibration synthetic(int packings, std::uint64_t odd = 0, double factor = 
     seeds.push_back(static_cast<std::uint64_t>(p));
     for (double theta : {10.0, 20.0, 40.0, 60.0, 90.0}) {
       const double s = std::sin(theta * std::numbers::pi / 180.0);
-      const double e = 0.87 - 0.72 * s;
+      const double e = 0.87 - 0.72 * s + (offsets.e_offset.empty() ? 0.0 : offsets.e_offset[p - 1]);
       for (double fr : {5.0, 10.0, 20.0, 30.0, 40.0, 60.0, 80.0}) {
-        const double mean = (p == static_cast<int>(odd) ? factor : 1.0) * 0.61 * (1.0 - e * e) * std::max(0.0, fr - 12.0);
+        const double e_law = 0.87 - 0.72 * s;
+        const double packing_factor = (p == static_cast<int>(odd) ? factor : 1.0) *
+                                      (offsets.n_ej_factor.empty() ? 1.0 : offsets.n_ej_factor[p - 1]);
+        const double mean = packing_factor * 0.61 * (1.0 - e_law * e_law) * std::max(0.0, fr - 12.0);
         std::poisson_distribution<int> count(mean > 0.0 ? mean : 1e-12);
         for (int r = 0; r < 40; ++r) {
           results::ImpactRecord rec;
@@ -86,6 +94,30 @@ TEST(CrossValidation, APackingThatEjectsMoreIsMissedWhenLeftOut) {
   const fit::Skill s = fit::skill(odd, &fit::PointCheck::n_ej_z);
   EXPECT_GT(s.worst, 5.0);
   EXPECT_LT(s.within_2, 0.5);
+}
+
+TEST(CrossValidation, ThePackingsSpreadIsRecovered) {
+  // Six packings whose ejecta are scaled by factors of sd 0.118 and whose e is shifted by offsets of
+  // sd 0.037 (both about zero mean): the method of moments over 35 points recovers them to within the
+  // scatter of six samples (a sd from six values is within about 30 % of the truth, two sigma).
+  const PackingOffsets offsets{{0.85, 0.9, 1.0, 1.0, 1.1, 1.15}, {-0.05, -0.02, 0.0, 0.01, 0.02, 0.04}};
+  const fit::Calibration c = synthetic(6, 0, 1.0, offsets);
+  const fit::PackingSpread spread = fit::packing_spread(c.records);
+  EXPECT_EQ(spread.points, 35u);
+  EXPECT_NEAR(spread.n_ej_relative, 0.118, 0.035);
+  EXPECT_NEAR(spread.e, 0.037, 0.011);
+  // With one law for every packing there is no spread beyond the impacts' own (the estimate's noise).
+  const fit::PackingSpread none = fit::packing_spread(synthetic(6).records);
+  EXPECT_LT(none.n_ej_relative, 0.03);
+  EXPECT_LT(none.e, 0.01);
+  // The band makes the left-out packings' z nearly honest where the plain z is not: about 95 % within
+  // 2 for a band known exactly; estimated from five packings it is known to some 30 %, and the
+  // packings at the ends of the offsets (1.35 sd out) are left out against a narrower one: 84 % here.
+  const fit::CrossValidation v = fit::cross_validate(c);
+  const fit::Skill plain = fit::skill(v.leave_packing_out, &fit::PointCheck::e_z);
+  const fit::Skill band = fit::skill(v.leave_packing_out, &fit::PointCheck::e_band_z);
+  EXPECT_LT(plain.within_2, 0.7);
+  EXPECT_GE(band.within_2, 0.8);
 }
 
 }  // namespace
