@@ -58,14 +58,15 @@ void fit(const FitOptions& o) {
     if (!wet) throw results::ResultsError("--check compares wet beds with a fitted cohesion law: the fit is dry");
   }
   const std::string name = std::filesystem::path(o.output).stem().string();
-  const fit::Calibration c = fit::calibrate(o.results, name, o.bootstrap, today());
-  write_model(c.model, o.output);
-  std::fputs(fit::summary_text(c, o.output).c_str(), stdout);
+  fit::Calibration c = fit::calibrate(o.results, name, o.bootstrap, today());
   std::optional<fit::CrossValidation> validation;
   if (o.validate) {
     validation = fit::cross_validate(c);
-    std::fputs(fit::validation_text(*validation).c_str(), stdout);
+    fit::record_skill(c.model, *validation);
   }
+  write_model(c.model, o.output);
+  std::fputs(fit::summary_text(c, o.output).c_str(), stdout);
+  if (validation) std::fputs(fit::validation_text(*validation).c_str(), stdout);
   if (!o.report_dir.empty()) report::write_report(c, o.output, o.report_dir, o.checks, validation ? &*validation : nullptr);
 }
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <tuple>
@@ -236,6 +237,39 @@ CrossValidation cross_validate(const Calibration& c) {
     }
   }
   return out;
+}
+
+void record_skill(splash::detail::ModelContents& model, const CrossValidation& v) {
+  // The refit command says --validate, so that refitting writes these entries again.
+  for (auto& entry : model.provenance) {
+    auto* command = std::get_if<std::string>(&entry.value);
+    if (entry.path == "refit" && command && command->find(" --validate") == std::string::npos) {
+      command->insert(command->rfind(" -o "), " --validate");
+    }
+  }
+  auto number = [&](const std::string& path, double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.4g", x);  // a share or a z: four digits say all there is
+    model.provenance.push_back({"fit.validation." + path, std::strtod(buf, nullptr)});
+  };
+  number("spread.n_ej_relative", v.spread.n_ej_relative);
+  number("spread.e", v.spread.e);
+  number("spread.e_z", v.spread.ez);
+  const std::pair<const char*, const std::vector<PointCheck>*> folds[] = {{"leave_packing_out", &v.leave_packing_out},
+                                                                          {"leave_bed_out", &v.leave_bed_out}};
+  const std::pair<const char*, double PointCheck::*> quantities[] = {
+      {"n_ej", &PointCheck::n_ej_band_z}, {"e", &PointCheck::e_band_z}, {"e_z", &PointCheck::ez_band_z}};
+  for (const auto& [fold, points] : folds) {
+    if (points->empty()) continue;
+    for (const auto& [quantity, z] : quantities) {
+      const Skill k = skill(*points, z, [](const PointCheck& p) { return p.fr >= 20.0; });
+      const std::string at = std::string(fold) + "." + quantity + ".";
+      model.provenance.push_back({"fit.validation." + at + "points", static_cast<std::int64_t>(k.points)});
+      number(at + "within_1", k.within_1);
+      number(at + "within_2", k.within_2);
+      number(at + "worst", k.worst);
+    }
+  }
 }
 
 }  // namespace fit

@@ -70,6 +70,12 @@ struct CrossValidation {
 /// Refits `c`'s laws fold by fold (no bootstrap) and predicts what each fold left out.
 CrossValidation cross_validate(const Calibration& c);
 
+/// Records the cross-validated skill in the model's provenance ([source.fit.validation],
+/// docs/model-format.md): the packings' spread, and for each kind of fold and each of N_ej, e and e_z
+/// the share of points with Fr >= 20 within 1 and 2 of the spread band, and the worst; and adds
+/// --validate to the model's refit command.
+void record_skill(splash::detail::ModelContents& model, const CrossValidation& v);
+
 }  // namespace fit
 
 #endif

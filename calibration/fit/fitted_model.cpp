@@ -76,8 +76,8 @@ void add_provenance(Contents& c, const std::string& name, const Laws& f, const s
   c.count("impacts", f.impacts);
   c.count("rebounds", f.rebounds);
   c.provenance("bootstrap_samples", static_cast<std::int64_t>(f.bootstrap_samples));
-  c.provenance("refit", "splash-calibrate fit " + join(runs, [](const auto& r) { return r.folder; }, " ") + " -o models/" +
-                            name + ".toml");
+  c.provenance("refit", "splash-calibrate fit " + join(runs, [](const auto& r) { return r.folder; }, " ") +
+                            " --bootstrap " + std::to_string(f.bootstrap_samples) + " -o models/" + name + ".toml");
   double kn_lo = HUGE_VAL, kn_hi = -HUGE_VAL;
   std::set<std::int64_t> seeds;
   for (const auto& r : runs) {

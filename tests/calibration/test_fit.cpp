@@ -199,7 +199,8 @@ TEST(Fit, FittedModelFileLoadsWithItsProvenance) {
   EXPECT_TRUE(has_kn);
   EXPECT_NE(text.find("calibration/campaigns/synthetic.toml"), std::string::npos);  // the file that ran
   EXPECT_NE(text.find("0123456789abcdef"), std::string::npos);
-  EXPECT_NE(text.find("splash-calibrate fit results/synthetic -o"), std::string::npos);  // the folder fitted
+  // The folder fitted and the bootstrap: the command that refits the file.
+  EXPECT_NE(text.find("splash-calibrate fit results/synthetic --bootstrap 20 -o models/dem2d-test.toml"), std::string::npos);
   // An ensemble of pours names every packing, not only the first.
   const fit::FittedRun ensemble = fit::fitted_run("results/synthetic", synthetic_run({3, 1, 2}), impacts);
   const splash::Model e = splash::Model::from_toml(
