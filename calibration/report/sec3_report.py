@@ -19,6 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from model_laws import PAPER_LAW  # noqa: E402  (beside this script)
 from results_io import load_impacts, mean_se  # noqa: E402
+from validation_report import section as validation_section  # noqa: E402
 
 # The paper's constants as it prints them, for the table that sets the fit beside them; the figures'
 # paper curves are the library's ralaiarisoa2022 (PAPER_LAW).
@@ -146,6 +147,7 @@ def report(impacts, fit, out):
         "![Fig. 3](fig3_ejecta.png)",
         "",
     ]
+    lines += validation_section(fit, out)
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))
 

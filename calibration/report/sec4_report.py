@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from model_laws import PAPER_LAW, Law  # noqa: E402  (beside this script)
 from results_io import load_impacts, mean_se  # noqa: E402
+from validation_report import section as validation_section  # noqa: E402
 
 # The paper's one-variable laws: Eqs. 13-14 (Co at Omega = 1 %) and 20-21 (Omega at Co = 100).
 PAPER = {"Fr_c0": 12.0, "Co_c": 5.0, "beta1": 0.40, "beta2": 0.45, "Omega_c": 1e-4, "delta1": 0.125, "delta2": 0.11}
@@ -372,6 +373,7 @@ def main():
     if check_rows:
         md += ["", "## Beds not fitted on (Fig. 10)", "", "| Co | Omega | Fr | N_ej, DEM | N_ej, predicted |", "|---|---|---|---|---|"]
         md += [f"| {c:g} | {o:g} | {fr:g} | {m:.2f} +- {se:.2f} | {p:.2f} |" for c, o, fr, m, se, p in check_rows]
+    md += validation_section(fit, out)
     md += ["", "## Figures", ""] + [f"![{t}]({p})" for t, p in figures]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(md) + "\n")

@@ -1,0 +1,80 @@
+"""The cross-validation of a fit (fit.json's "validation", from `splash-calibrate fit --validate`):
+each left-out point mean against its prediction, with the DEM mean's error and the packings' spread
+band, and a Markdown table of the skill. Shared by the Sec. III and Sec. IV reports."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+FOLDS = (("leave_packing_out", "a packing left out"), ("leave_bed_out", "a bed left out (its packings pooled)"))
+QUANTITIES = (("N_ej", "n_ej", "N_ej, spread band"), ("e", "e", "e, spread band"), ("e_z", "e_z", "e_z, spread band"))
+
+
+def num(value):
+    """A number of fit.json, whose NaN are written as null."""
+    return float("nan") if value is None else float(value)
+
+
+def figure(validation, path):
+    """Predicted against measured for N_ej and e, each fold kind its own marker; False if no points."""
+    folds = [(name, label, validation[name]["points"]) for name, label in FOLDS if validation[name]["points"]]
+    if not folds:
+        return False
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.4))
+    for ax, (title, key) in zip(axes, (("N_ej", "n_ej"), ("e", "e"))):
+        top = 0.0
+        for (name, label, points), marker in zip(folds, ("o", "s")):
+            pts = [p for p in points if np.isfinite(num(p[key])) and np.isfinite(num(p[f"{key}_predicted"]))]
+            x = np.array([num(p[f"{key}_predicted"]) for p in pts])
+            y = np.array([num(p[key]) for p in pts])
+            err = np.array([num(p[f"{key}_se"]) if np.isfinite(num(p[f"{key}_se"])) else 0.0 for p in pts])
+            ax.errorbar(x, y, yerr=err, fmt=marker, ms=3, lw=0.6, alpha=0.6, label=label)
+            top = max(top, float(np.max(np.concatenate([x, y]))) if len(pts) else 0.0)
+        ax.plot([0, top], [0, top], "k-", lw=0.8)
+        ax.set_xlabel(f"{title}, predicted by the law refitted without it")
+        ax.set_ylabel(f"{title}, DEM (point mean +- s.e.)")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return True
+
+
+def markdown(validation):
+    """The skill table: the shares within 1 and 2 and the worst |z|, over all points and Fr >= 20."""
+    s = validation["spread"]
+    md = ["", "## Predicting what the fit left out (`--validate`)", "",
+          f"z = {validation['z']}; the spread band adds the packings' spread of one packing's point mean "
+          f"({100 * s['n_ej_relative']:.1f} % of N_ej, {s['e']:.3f} in e, {s['e_z']:.3f} in e_z, from "
+          f"{s['points']} points). A calibrated band holds about 68 % and 95 % within 1 and 2.", "",
+          "| fold | quantity | all: within 1 / 2, worst | Fr >= 20 | near threshold | below threshold |",
+          "|---|---|---|---|---|---|"]
+    for name, label in FOLDS:
+        skill = validation[name]["skill"]
+        if not validation[name]["points"]:
+            continue
+        for title, _, banded in QUANTITIES + (("N_ej, the paper's law", None, None),):
+            for row_name in (title, banded) if banded else (title,):
+                cells = []
+                for subset in ("all", "Fr >= 20", "near threshold", "below threshold"):
+                    k = skill[row_name][subset]
+                    cells.append("-" if not k["points"] else
+                                 f"{100 * k['within_1']:.0f} % / {100 * k['within_2']:.0f} %, {k['worst']:.1f}")
+                md.append(f"| {label} | {row_name} | " + " | ".join(cells) + " |")
+    for s in validation["skipped"]:
+        md.append(f"\nSkipped: {s}")
+    return md
+
+
+def section(fit, out):
+    """The report's cross-validation section and figure, or nothing when the fit was not validated."""
+    validation = fit.get("validation")
+    if not validation:
+        return []
+    md = markdown(validation)
+    if figure(validation, os.path.join(out, "validation.png")):
+        md += ["", "![Predicted against measured](validation.png)"]
+    return md
