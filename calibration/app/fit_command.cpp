@@ -5,6 +5,7 @@
 #include "fit/summary.hpp"
 #include "report/report.hpp"
 #include "results/run_manifest.hpp"
+#include "common/write_error.hpp"
 #include "results/tables.hpp"  // ResultsError
 
 #include <splash/model.hpp>
@@ -12,7 +13,9 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -46,7 +49,7 @@ void write_model(const splash::detail::ModelContents& model, const std::string& 
   {
     std::ofstream out(output + ".tmp", std::ios::binary);
     out << text;
-    if (!out.flush()) throw results::ResultsError("cannot write " + output);
+    if (!out.flush()) throw common::WriteError("cannot write " + output + ": " + std::strerror(errno));
   }
   std::filesystem::rename(output + ".tmp", output);
 }

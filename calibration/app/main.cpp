@@ -3,6 +3,7 @@
 #include "commands.hpp"
 
 #include "common/input_error.hpp"
+#include "common/write_error.hpp"
 #include "dem/error.hpp"
 #include "fit/least_squares.hpp"  // FitError
 #include "report/report.hpp"
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const common::InputError& e) {  // a campaign file or results folder that cannot be used
     std::cerr << "splash-calibrate: error: " << e.what() << "\n";
     return 2;
+  } catch (const common::WriteError& e) {  // a full disk or a size limit: what was written is kept
+    std::cerr << "splash-calibrate: write failed: " << e.what() << "\n";
+    return 74;
   } catch (const fit::FitError& e) {
     std::cerr << "splash-calibrate: fit failed: " << e.what() << "\n";
     return 1;

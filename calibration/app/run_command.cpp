@@ -52,6 +52,7 @@ int run(const RunOptions& o) {
   }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  std::signal(SIGXFSZ, SIG_IGN);  // past a file size limit a write fails (reported, status 74), not the process
   campaign::RunOptions options;
   options.resume = o.resume;
   options.threads = o.threads;

@@ -7,6 +7,8 @@
 #include "common/random.hpp"
 
 #include <chrono>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +18,10 @@
 #include <set>
 #include <sstream>
 #include <thread>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace campaign {
 
@@ -52,6 +58,35 @@ std::string duration_text(double seconds) {
     std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600.0);
   }
   return buf;
+}
+
+/// An advisory lock on a results folder (flock on FOLDER/.lock), held while it lives: the kernel
+/// releases it when the process ends, however it ends, so a killed run never leaves the folder locked.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& folder) {
+    const std::string path = (folder / ".lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw common::WriteError("cannot create " + path + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw CampaignError(folder.string() + " is in use by another run of this campaign; wait for it to end, or use another output folder");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }  // closing releases the lock
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Appends `text` to `file` and flushes it, or says why it could not.
+void append(std::FILE* file, const std::string& text, const std::string& path) {
+  if (std::fwrite(text.data(), 1, text.size(), file) != text.size() || std::fflush(file) != 0) {
+    throw common::WriteError("cannot write " + path + ": " + std::strerror(errno) +
+                     "; the impacts written so far are kept: free the space and run again with --resume");
+  }
 }
 
 /// What a new packing turned out to be: its grains, bulk volume fraction and coordination.
@@ -195,6 +230,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
   }
   const fs::path folder(part_folder(spec, options.part, options.parts));
   fs::create_directories(folder);
+  const FolderLock lock(folder);
   const std::string impacts_path = (folder / "impacts.csv").string(), ejecta_path = (folder / "ejecta.csv").string();
   const std::string copy_path = (folder / "campaign.toml").string();
 
@@ -211,6 +247,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
   {
     std::ofstream copy(copy_path, std::ios::binary);
     copy << spec.text;
+    if (!copy.flush()) throw common::WriteError("cannot write " + copy_path + ": " + std::strerror(errno));
   }
   results::write_manifest(folder.string(), describe_run(spec));
   std::set<std::int64_t> done;
@@ -240,17 +277,20 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
 
     std::FILE* impacts = std::fopen(impacts_path.c_str(), "ab");
     std::FILE* ejecta = std::fopen(ejecta_path.c_str(), "ab");
-    if (!impacts || !ejecta) throw CampaignError("cannot append to the results files in " + folder.string());
+    if (!impacts || !ejecta) {
+      throw common::WriteError("cannot append to the results files in " + folder.string() + ": " + std::strerror(errno));
+    }
     std::mutex write_mutex;
     std::atomic<std::size_t> next{0};
     std::atomic<std::int64_t> finished{0};
     std::exception_ptr failure;
+    std::atomic<bool> failed{false};  // set with `failure`: the workers stop taking impacts
     const auto run_started = std::chrono::steady_clock::now();
     auto last_report = run_started;
 
     auto worker = [&] {
       for (;;) {
-        if (options.stop && options.stop->load()) return;
+        if ((options.stop && options.stop->load()) || failed.load()) return;
         const std::size_t k = next.fetch_add(1);
         if (k >= pending.size()) return;
         if (options.max_new >= 0 && static_cast<std::int64_t>(k) >= options.max_new) return;
@@ -271,15 +311,20 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
         } catch (...) {
           std::lock_guard lock(write_mutex);
           if (!failure) failure = std::current_exception();
+          failed = true;
           return;
         }
         std::lock_guard lock(write_mutex);
+        if (failure) return;  // another worker's write failed: stop taking impacts
         // Ejecta first, the impact row last: an impact counts as done only once its row is complete.
-        const std::string ej = ejecta_rows(rec), row = impact_row(rec) + "\n";
-        std::fwrite(ej.data(), 1, ej.size(), ejecta);
-        std::fflush(ejecta);
-        std::fwrite(row.data(), 1, row.size(), impacts);
-        std::fflush(impacts);
+        try {
+          append(ejecta, ejecta_rows(rec), ejecta_path);
+          append(impacts, impact_row(rec) + "\n", impacts_path);
+        } catch (...) {
+          failure = std::current_exception();
+          failed = true;
+          return;
+        }
         const std::int64_t n = ++finished;
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last_report).count() >= options.progress_every) {

@@ -4,6 +4,7 @@
 #ifndef CAMPAIGN_RUNNER_HPP
 #define CAMPAIGN_RUNNER_HPP
 
+#include "common/write_error.hpp"
 #include "results/run_manifest.hpp"
 #include "results/tables.hpp"
 #include "spec.hpp"
@@ -60,6 +61,10 @@ struct RunSummary {
   double wall_seconds = 0.0;
 };
 
+/// Runs the campaign's impacts that are not in its results folder yet. Holds an advisory lock on the
+/// folder (FOLDER/.lock) for the run: a second run on the same folder is refused with CampaignError.
+/// Throws common::WriteError when a results file cannot be written, after the workers have stopped;
+/// what was written is intact, and --resume completes the run once the cause is gone.
 RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options);
 
 /// What the results folder's run.toml says of this campaign: its file, hash, beds and counting rule.

@@ -2,9 +2,13 @@
 
 #include "tables.hpp"  // ResultsError
 
+#include "common/write_error.hpp"
+
 #include "toml_reader.hpp"  // src/internal: the strict table reader shared with model and campaign files
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -83,7 +87,7 @@ void write_manifest(const std::string& folder, const RunManifest& run) {
   {
     std::ofstream out(tmp, std::ios::binary);
     out << "# The run behind impacts.csv and ejecta.csv (docs/calibration.md, \"Results files\")\n" << root << "\n";
-    if (!out.flush()) throw ResultsError("cannot write " + tmp);
+    if (!out.flush()) throw common::WriteError("cannot write " + tmp + ": " + std::strerror(errno));
   }
   std::filesystem::rename(tmp, path);
 }

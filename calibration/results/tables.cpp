@@ -1,6 +1,10 @@
 #include "tables.hpp"
 
+#include "common/write_error.hpp"
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,7 +52,7 @@ void write_atomically(const std::string& path, const std::string& text) {
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
-    if (!out.flush()) throw ResultsError("cannot write " + tmp);
+    if (!out.flush()) throw common::WriteError("cannot write " + tmp + ": " + std::strerror(errno));
   }
   std::filesystem::rename(tmp, path);
 }

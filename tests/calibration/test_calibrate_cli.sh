@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # splash-calibrate as a user runs it: a tiny campaign end to end (run, fit, the model loads in the
 # splash CLI), interrupted by Ctrl-C and by kill -9 then resumed to the same bytes as an uninterrupted
-# run, bad input refused with one line and exit 2, and the wet fit of several folders over packings.
+# run, a failed write reported (status 74) and resumed to the same bytes, bad input refused with one
+# line and exit 2, and the wet fit of several folders over packings.
 #   test_calibrate_cli.sh SPLASH_CALIBRATE SPLASH SOURCE_DIR
 set -euo pipefail
 calibrate="$1"
@@ -121,6 +122,17 @@ wait $pid || true
 "$calibrate" run --resume kill.toml 2>> kill.log || fail "resume after kill -9: $(cat kill.log)"
 cmp -s whole/impacts.csv kill/impacts.csv || fail "impacts differ after kill -9 and resume"
 cmp -s whole/ejecta.csv kill/ejecta.csv || fail "ejecta differ after kill -9 and resume"
+
+# A write that fails (a file size limit standing in for a full disk): status 74 with its message,
+# then --resume, once writes succeed again, completes the same bytes.
+campaign tiny full > full.toml
+status=0
+(ulimit -f 2; "$calibrate" run full.toml 2> full.log) || status=$?
+[[ $status -eq 74 ]] || fail "a failed write exited $status, not 74: $(cat full.log)"
+grep -q "write failed: cannot write" full.log || fail "no write-failure message: $(cat full.log)"
+"$calibrate" run --resume full.toml 2>> full.log || fail "resume after a failed write: $(cat full.log)"
+cmp -s whole/impacts.csv full/impacts.csv || fail "impacts differ after a failed write and resume"
+cmp -s whole/ejecta.csv full/ejecta.csv || fail "ejecta differ after a failed write and resume"
 
 # Bad input: one line on stderr, exit 2.
 expect_2() {

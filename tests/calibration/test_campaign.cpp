@@ -4,6 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -316,6 +323,54 @@ TEST(CampaignRun, RefusesResultsOfAnotherCampaign) {
   } catch (const campaign::CampaignError& e) {
     EXPECT_NE(std::string(e.what()).find("belong to another campaign"), std::string::npos) << e.what();
   }
+}
+
+TEST(CampaignRun, ASecondRunOnAFolderInUseIsRefused) {
+  const fs::path folder = fresh_folder("in-use");
+  fs::create_directories(folder);
+  // Another run holds the folder's lock (flock locks belong to an open file, so a second open in
+  // this process conflicts as another process's would).
+  const int held = ::open((folder / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(::flock(held, LOCK_EX | LOCK_NB), 0);
+  try {
+    run(folder.string());
+    ADD_FAILURE() << "a run on a folder in use went ahead";
+  } catch (const campaign::CampaignError& e) {
+    EXPECT_EQ(std::string(e.what()), folder.string() + " is in use by another run of this campaign; wait for it to end, "
+                                                       "or use another output folder");
+  }
+  EXPECT_TRUE(results::read_results(folder.string()).empty());
+  ::close(held);  // the other run ends: this one may go
+  EXPECT_TRUE(run(folder.string()).complete);
+}
+
+TEST(CampaignRun, AFailedWriteStopsTheRunAndResumeCompletesItToTheSameBytes) {
+  const fs::path reference = fresh_folder("write-reference"), folder = fresh_folder("write-failure");
+  ASSERT_TRUE(run(reference.string()).complete);  // also caches the bed, before any limit
+  // A full disk, as a file size limit: every write past 1,500 bytes fails (EFBIG, SIGXFSZ ignored).
+  rlimit before{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = before;
+  small.rlim_cur = 1500;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  try {
+    run(folder.string(), campaign::RunOptions{});
+  } catch (const common::WriteError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(message.find("cannot write"), std::string::npos) << message;
+  EXPECT_NE(message.find("run again with --resume"), std::string::npos) << message;
+  EXPECT_LT(results::read_results(folder.string()).size(), 12u);
+  campaign::RunOptions resume;
+  resume.resume = true;
+  EXPECT_TRUE(run(folder.string(), resume).complete);
+  EXPECT_EQ(slurp(folder / "impacts.csv"), slurp(reference / "impacts.csv"));
+  EXPECT_EQ(slurp(folder / "ejecta.csv"), slurp(reference / "ejecta.csv"));
 }
 
 }  // namespace
