@@ -5,7 +5,7 @@
 #include "fit/summary.hpp"
 #include "report/report.hpp"
 #include "results/run_manifest.hpp"
-#include "common/write_error.hpp"
+#include "common/files.hpp"
 #include "results/tables.hpp"  // ResultsError
 
 #include <splash/model.hpp>
@@ -13,13 +13,10 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -46,12 +43,7 @@ std::string today() {
 void write_model(const splash::detail::ModelContents& model, const std::string& output) {
   const std::string text = splash::detail::write_model_toml(model);
   splash::Model::from_toml(text, output);
-  {
-    std::ofstream out(output + ".tmp", std::ios::binary);
-    out << text;
-    if (!out.flush()) throw common::WriteError("cannot write " + output + ": " + std::strerror(errno));
-  }
-  std::filesystem::rename(output + ".tmp", output);
+  common::write_atomically(output, text);
 }
 
 void fit(const FitOptions& o) {

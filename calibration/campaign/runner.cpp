@@ -1,15 +1,16 @@
 #include "runner.hpp"
 
 #include "protocol/packing_file.hpp"
+#include "common/files.hpp"
+#include "common/random.hpp"
 #include "results/run_manifest.hpp"
 
 #include <splash/version.hpp>
-#include "common/random.hpp"
 
-#include <chrono>
 #include <cerrno>
-#include <cstring>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -41,11 +42,11 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t id) {
   return z ^ (z >> 31);
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// The campaign file's exact text and the run's run.toml, beside the results: what a fit and a resume
+/// check them against.
+void write_run_files(const fs::path& folder, const CampaignSpec& spec) {
+  common::write_atomically((folder / "campaign.toml").string(), spec.text);
+  results::write_manifest(folder.string(), describe_run(spec));
 }
 
 std::string duration_text(double seconds) {
@@ -141,7 +142,7 @@ protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index
   recipe.dem = p.dem;
   const std::string poured = protocol::recipe_identity(recipe);
   char name[64];
-  std::snprintf(name, sizeof name, "dry-%016llx.pack", static_cast<unsigned long long>(results::fnv1a64(poured)));
+  std::snprintf(name, sizeof name, "dry-%016llx.pack", static_cast<unsigned long long>(common::fnv1a64(poured)));
   fs::create_directories(spec.packing_cache);
   const std::string dry_path = (fs::path(spec.packing_cache) / name).string();
   protocol::Packing dry;
@@ -162,7 +163,7 @@ protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index
   recipe.dem.dt = bed.dt;
   recipe.dem.mu = bed.mu;
   std::snprintf(name, sizeof name, "bed-%016llx.pack",
-                static_cast<unsigned long long>(results::fnv1a64(poured + " settled " + protocol::recipe_identity(recipe))));
+                static_cast<unsigned long long>(common::fnv1a64(poured + " settled " + protocol::recipe_identity(recipe))));
   const std::string bed_path = (fs::path(spec.packing_cache) / name).string();
   if (fs::exists(bed_path)) {
     if (log) log("packing: reusing " + bed_path);
@@ -240,16 +241,11 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
     throw CampaignError(folder.string() + " already holds " + std::to_string(existing.size()) +
                         " impacts: pass --resume to complete them, or choose another output folder");
   }
-  if (fs::exists(copy_path) && file_text(copy_path) != spec.text) {
+  if (fs::exists(copy_path) && common::file_text(copy_path) != spec.text) {
     throw CampaignError(copy_path + " differs from " + spec.path +
                         ": these results belong to another campaign (or an edited one); use another output folder");
   }
-  {
-    std::ofstream copy(copy_path, std::ios::binary);
-    copy << spec.text;
-    if (!copy.flush()) throw common::WriteError("cannot write " + copy_path + ": " + std::strerror(errno));
-  }
-  results::write_manifest(folder.string(), describe_run(spec));
+  write_run_files(folder, spec);
   std::set<std::int64_t> done;
   for (const auto& r : existing) done.insert(r.id);
   // Start the append files afresh from what was read, so that torn lines and orphan ejecta are gone.
@@ -285,6 +281,10 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
     std::atomic<std::int64_t> finished{0};
     std::exception_ptr failure;
     std::atomic<bool> failed{false};  // set with `failure`: the workers stop taking impacts
+    auto record_failure = [&] {  // with write_mutex held
+      if (!failure) failure = std::current_exception();
+      failed = true;
+    };
     const auto run_started = std::chrono::steady_clock::now();
     auto last_report = run_started;
 
@@ -310,19 +310,17 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
                                              spec.measure);
         } catch (...) {
           std::lock_guard lock(write_mutex);
-          if (!failure) failure = std::current_exception();
-          failed = true;
+          record_failure();
           return;
         }
         std::lock_guard lock(write_mutex);
-        if (failure) return;  // another worker's write failed: stop taking impacts
+        if (failure) return;  // another worker failed while this one ran its impact
         // Ejecta first, the impact row last: an impact counts as done only once its row is complete.
         try {
           append(ejecta, ejecta_rows(rec), ejecta_path);
           append(impacts, impact_row(rec) + "\n", impacts_path);
         } catch (...) {
-          failure = std::current_exception();
-          failed = true;
+          record_failure();
           return;
         }
         const std::int64_t n = ++finished;
@@ -365,7 +363,7 @@ std::size_t merge_parts(const CampaignSpec& spec, int parts) {
     const std::string folder = part_folder(spec, k, parts);
     const std::string copy = folder + "/campaign.toml";
     if (!fs::exists(copy)) throw CampaignError(folder + ": part " + std::to_string(k + 1) + " has not been run");
-    if (file_text(copy) != spec.text) throw CampaignError(folder + ": this part belongs to another campaign");
+    if (common::file_text(copy) != spec.text) throw CampaignError(folder + ": this part belongs to another campaign");
     std::vector<ImpactRecord> records = read_results(folder);
     std::size_t expected = 0;
     for (const auto& t : plan(spec)) expected += t.id % parts == k ? 1 : 0;
@@ -376,11 +374,7 @@ std::size_t merge_parts(const CampaignSpec& spec, int parts) {
     all.insert(all.end(), std::make_move_iterator(records.begin()), std::make_move_iterator(records.end()));
   }
   fs::create_directories(spec.output);
-  {
-    std::ofstream copy(fs::path(spec.output) / "campaign.toml", std::ios::binary);
-    copy << spec.text;
-  }
-  results::write_manifest(spec.output, describe_run(spec));
+  write_run_files(spec.output, spec);
   const std::size_t n = all.size();
   write_results(spec.output, std::move(all));
   return n;

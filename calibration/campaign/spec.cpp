@@ -2,7 +2,7 @@
 
 #include "toml_reader.hpp"  // src/internal: the strict table reader shared with model files
 
-#include "results/run_manifest.hpp"  // fnv1a64
+#include "common/files.hpp"  // fnv1a64
 
 #include <algorithm>
 #include <cmath>
@@ -220,7 +220,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
   CampaignSpec c;
   c.path = path;
   c.text = text;
-  c.hash = results::fnv1a64(text);
+  c.hash = common::fnv1a64(text);
   Reader root(path, root_table, "");
   const std::string schema = root.string("schema");
   if (schema != "splash-campaign/1") root.fail(root.find("schema"), "schema", "unknown schema \"" + schema + "\" (expected \"splash-campaign/1\")");

@@ -1,5 +1,5 @@
 # Fits of the laws to campaign results: GSL (GPL) behind a small interface, Eigen for the vectors.
-# It reads the results files (splash_results) and links no engine: a check below the project keeps it so.
+# It reads the results files (splash_results) and links no engine (cmake/SplashBoundaries.cmake checks it).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 find_package(Eigen3 CONFIG REQUIRED)

@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <utility>
 
 namespace fit {
 namespace {
@@ -56,13 +57,20 @@ std::map<Key, PointSums> points_of(const std::vector<const results::ImpactRecord
   return out;
 }
 
-/// (observed - predicted) / se. A point whose impacts all gave the same value (every N_ej zero below
-/// the threshold) has no spread of its own; for a count it takes the Poisson standard error of the
-/// prediction's mean, `count_se`, instead, and it agrees (z = 0) where both are equal.
-double z_of(double observed, double se, double predicted, double count_se = 0.0) {
-  if (se > 0.0) return (observed - predicted) / se;
-  if (observed == predicted) return 0.0;
-  return count_se > 0.0 ? (observed - predicted) / count_se : std::nan("");
+/// The error of a count's point mean: its standard error, or, where its impacts all gave the same
+/// number (every N_ej zero below the threshold) or there is one impact, the Poisson error of the
+/// predicted mean.
+double count_error(double se, double predicted, std::size_t impacts) {
+  return se > 0.0 ? se : std::sqrt(predicted / static_cast<double>(impacts));
+}
+
+/// (observed - predicted) over the point mean's error `se` and the packings' spread `sd` of one
+/// packing's mean, shrunk by the `packings` behind the mean: 0 where there is no error and the two
+/// agree, NaN where there is none and they do not (or `se` is NaN: fewer than two values).
+double z_of(double observed, double se, double predicted, double sd = 0.0, std::size_t packings = 1) {
+  const double error = std::sqrt(se * se + sd * sd / static_cast<double>(packings));
+  if (error > 0.0) return (observed - predicted) / error;
+  return observed == predicted ? 0.0 : std::nan("");
 }
 
 /// The law refitted on `training` (no bootstrap), as the runtime evaluates it.
@@ -71,14 +79,6 @@ splash::Model refit(const Calibration& c, const std::vector<results::ImpactRecor
                                                 : moist_model("fold", fit_cohesive(training, 0), nullptr, c.runs, "");
   return splash::Model::from_toml(splash::detail::write_model_toml(m), "fold")
       .with_range_policy(splash::RangePolicy::extrapolate);
-}
-
-/// z with the packings' spread `sd` of one packing's mean, shrunk by the packings behind the mean.
-double band_z(double observed, double se, double predicted, double sd, std::size_t packings) {
-  const double band = sd * sd / static_cast<double>(packings);
-  const double error = std::sqrt((std::isfinite(se) ? se * se : 0.0) + band);
-  if (error > 0.0) return (observed - predicted) / error;
-  return observed == predicted ? 0.0 : std::nan("");
 }
 
 void predict(const std::string& fold, const std::map<Key, PointSums>& points, const splash::Model& law,
@@ -96,23 +96,22 @@ void predict(const std::string& fold, const std::map<Key, PointSums>& points, co
     p.n_ej = sums.n_ej.mean();
     p.n_ej_se = sums.n_ej.se();
     p.n_ej_predicted = ej.n_ej;
-    const double n = static_cast<double>(p.impacts);
-    p.n_ej_z = z_of(p.n_ej, p.n_ej_se, p.n_ej_predicted, std::sqrt(p.n_ej_predicted / n));
+    p.packings = sums.packings.size();
+    const double n_ej_error = count_error(p.n_ej_se, p.n_ej_predicted, p.impacts);
+    p.n_ej_z = z_of(p.n_ej, n_ej_error, p.n_ej_predicted);
+    p.n_ej_band_z = z_of(p.n_ej, n_ej_error, p.n_ej_predicted, spread.n_ej_relative * p.n_ej_predicted, p.packings);
     p.e = sums.e.mean();
     p.e_se = sums.e.se();
     p.e_predicted = rb.e;
     p.e_z = z_of(p.e, p.e_se, p.e_predicted);
+    p.e_band_z = z_of(p.e, p.e_se, p.e_predicted, spread.e, p.packings);
     p.ez = sums.ez.mean();
     p.ez_se = sums.ez.se();
     p.ez_predicted = rb.e_z;
     p.ez_z = z_of(p.ez, p.ez_se, p.ez_predicted);
+    p.ez_band_z = z_of(p.ez, p.ez_se, p.ez_predicted, spread.ez, p.packings);
     p.n_ej_paper = paper.bed(p.co, p.omega).ejecta(p.fr, theta).n_ej;
-    p.n_ej_paper_z = z_of(p.n_ej, p.n_ej_se, p.n_ej_paper, std::sqrt(p.n_ej_paper / n));
-    p.packings = sums.packings.size();
-    const double n_ej_error = std::isfinite(p.n_ej_se) && p.n_ej_se > 0.0 ? p.n_ej_se : std::sqrt(p.n_ej_predicted / n);
-    p.n_ej_band_z = band_z(p.n_ej, n_ej_error, p.n_ej_predicted, spread.n_ej_relative * p.n_ej_predicted, p.packings);
-    p.e_band_z = std::isfinite(p.e_se) ? band_z(p.e, p.e_se, p.e_predicted, spread.e, p.packings) : std::nan("");
-    p.ez_band_z = std::isfinite(p.ez_se) ? band_z(p.ez, p.ez_se, p.ez_predicted, spread.ez, p.packings) : std::nan("");
+    p.n_ej_paper_z = z_of(p.n_ej, count_error(p.n_ej_se, p.n_ej_paper, p.impacts), p.n_ej_paper);
     out.push_back(p);
   }
 }
@@ -140,7 +139,8 @@ PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records) 
   PackingSpread out;
   for (const auto& [point, packings] : by_point) {
     if (packings.size() < 2) continue;
-    auto between = [&](Sums PointSums::*q, double& mean_of_means) {
+    // The variance of the packings' means less their mean variance, and the mean of the means.
+    auto between = [&](Sums PointSums::*q) {
       Sums means;
       double within = 0.0;
       for (const PointSums* p : packings) {
@@ -148,18 +148,17 @@ PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records) 
         const double se = (p->*q).se();
         within += std::isfinite(se) ? se * se : 0.0;
       }
-      mean_of_means = means.mean();
       const double k = static_cast<double>(packings.size());
-      return means.se() * means.se() * k - within / k;  // var of the means less their mean variance
+      return std::pair{means.se() * means.se() * k - within / k, means.mean()};
     };
-    double n_mean = 0.0, e_mean = 0.0, ez_mean = 0.0;
-    n_between += between(&PointSums::n_ej, n_mean);
+    const auto [n_variance, n_mean] = between(&PointSums::n_ej);
+    n_between += n_variance;
     n_scale += n_mean * n_mean;
     ++out.points;
     const bool rebounds = std::all_of(packings.begin(), packings.end(), [](const PointSums* p) { return p->e.n >= 2; });
     if (rebounds) {
-      e_between += between(&PointSums::e, e_mean);
-      ez_between += between(&PointSums::ez, ez_mean);
+      e_between += between(&PointSums::e).first;
+      ez_between += between(&PointSums::ez).first;
       ++e_points;
     }
   }

@@ -2,17 +2,14 @@
 
 #include "tables.hpp"  // ResultsError
 
-#include "common/write_error.hpp"
+#include "common/files.hpp"
 
 #include "toml_reader.hpp"  // src/internal: the strict table reader shared with model and campaign files
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -47,15 +44,6 @@ std::int64_t seed_entry(std::uint64_t seed) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 bool has_wet_beds(const RunManifest& run) {
   return std::any_of(run.beds.begin(), run.beds.end(), [](const BedRecord& b) { return b.has_bridges(); });
 }
@@ -83,24 +71,19 @@ void write_manifest(const std::string& folder, const RunManifest& run) {
                                {"mu", b.mu}});
   }
   root.insert("bed", std::move(beds));
-  const std::string path = folder + "/run.toml", tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << "# The run behind impacts.csv and ejecta.csv (docs/calibration.md, \"Results files\")\n" << root << "\n";
-    if (!out.flush()) throw common::WriteError("cannot write " + tmp + ": " + std::strerror(errno));
-  }
-  std::filesystem::rename(tmp, path);
+  std::ostringstream text;
+  text << "# The run behind impacts.csv and ejecta.csv (docs/calibration.md, \"Results files\")\n" << root << "\n";
+  common::write_atomically(folder + "/run.toml", text.str());
 }
 
 RunManifest read_manifest(const std::string& folder) {
   const std::string path = folder + "/run.toml";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ResultsError(path + ": missing: " + folder + " is not a results folder of this version");
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (!std::filesystem::exists(path)) {
+    throw ResultsError(path + ": missing: " + folder + " is not a results folder of this version");
+  }
   toml::table table;
   try {
-    table = toml::parse(text.str(), path);
+    table = toml::parse(common::file_text(path), path);
   } catch (const toml::parse_error& err) {
     throw ResultsError(path, static_cast<int>(err.source().begin.line), "", "not valid TOML: " + std::string(err.description()));
   }

@@ -41,13 +41,10 @@ struct RunManifest {
 /// Whether some bed of the run has bridges (a wet run, fitted by Sec. IV's laws).
 bool has_wet_beds(const RunManifest& run);
 
-/// Writes FOLDER/run.toml (atomically). Throws ResultsError if it cannot.
+/// Writes FOLDER/run.toml (atomically). Throws common::WriteError if it cannot.
 void write_manifest(const std::string& folder, const RunManifest& run);
 /// Reads FOLDER/run.toml. Throws ResultsError naming the file, line and key of a bad entry.
 RunManifest read_manifest(const std::string& folder);
-
-/// FNV-1a 64-bit hash (provenance, not security).
-std::uint64_t fnv1a64(const std::string& text);
 
 }  // namespace results
 

@@ -1,12 +1,9 @@
 #include "tables.hpp"
 
-#include "common/write_error.hpp"
+#include "common/files.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -45,16 +42,6 @@ std::vector<std::string> complete_lines(const std::string& path, const char* hea
   if (lines.front() != header) throw ResultsError(path + ": not a results file of this version (header differs)");
   lines.erase(lines.begin());
   return lines;
-}
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw common::WriteError("cannot write " + tmp + ": " + std::strerror(errno));
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 /// Reads the fields of one row in order.
@@ -146,8 +133,8 @@ void write_results(const std::string& folder, std::vector<ImpactRecord> records)
     impacts += impact_row(r) + "\n";
     ejecta += ejecta_rows(r);
   }
-  write_atomically(folder + "/ejecta.csv", ejecta);
-  write_atomically(folder + "/impacts.csv", impacts);
+  common::write_atomically(folder + "/ejecta.csv", ejecta);
+  common::write_atomically(folder + "/impacts.csv", impacts);
 }
 
 }  // namespace results

@@ -21,8 +21,7 @@ namespace splash::detail {
 /// This project's families (docs/distributions.md): regressions on ln Fr, sin theta and the bed's
 /// cohesion covariate chi, with the energy bound and the rise cut.
 struct SplashKind {
-  const ModelData& model;
-  const EventLaws& laws;
+  const ModelData& model;  ///< its EventLaws and the sampler's constants derived from them
   /// One event of a validated impact (fr > 0, n_mean its mean ejecta count) into `sink`.
   template <typename Sink>
   void draw(double chi, double fr, double theta, double n_mean, Generator& g, Sink& sink) const;
@@ -46,7 +45,7 @@ decltype(auto) visit_family_kind(const ModelData& model, Visitor&& visitor) {
       [&](const auto& laws) -> Result {
         using Laws = std::decay_t<decltype(laws)>;
         if constexpr (std::is_same_v<Laws, EventLaws>) {
-          return visitor(SplashKind{model, laws});
+          return visitor(SplashKind{model});
         } else if constexpr (std::is_same_v<Laws, ComsaltLaws>) {
           return visitor(ComsaltKind{laws});
         } else {

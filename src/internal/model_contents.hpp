@@ -1,7 +1,7 @@
 // What a model file says (schema splash-model/1, docs/model-format.md), as plain data: the reader
-// (src/model_file.cpp) fills it and the writer (write_model_toml) writes it back, so the format lives in
+// (src/model/model_file.cpp) fills it and the writer (src/model/model_writer.cpp) writes it back, so the format lives in
 // one place and the calibration only assembles these values. A model adds to it the constants its
-// sampler derives (src/model_impl.hpp).
+// sampler derives (src/model/model_impl.hpp).
 #ifndef SPLASH_INTERNAL_MODEL_CONTENTS_HPP
 #define SPLASH_INTERNAL_MODEL_CONTENTS_HPP
 
@@ -18,6 +18,9 @@
 #include <vector>
 
 namespace splash::detail {
+
+/// The schema a model file declares (`schema = "splash-model/1"`), read and written.
+inline constexpr std::string_view model_schema = "splash-model/1";
 
 /// A provenance value of [source]: a string, a number, a boolean, or an array of one of them.
 using ProvenanceValue = std::variant<std::string, std::int64_t, double, bool, std::vector<std::string>,

@@ -1,4 +1,4 @@
-// Public law functions: validate the arguments, then evaluate the one copy of each formula in kernels.hpp.
+// Public law functions: validate the arguments, then evaluate the one copy of each formula in law_kernels.hpp.
 #include <splash/errors.hpp>
 #include <splash/event.hpp>
 #include <splash/laws.hpp>

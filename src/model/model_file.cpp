@@ -13,8 +13,6 @@
 namespace splash::detail {
 namespace {
 
-constexpr std::string_view schema_id = "splash-model/1";
-
 using ModelReader = TableReader<ModelFileError>;
 
 bool positive(double x) { return x > 0.0; }
@@ -55,7 +53,7 @@ ProvenanceValue provenance_value(const ModelReader& reader, const toml::node& no
   reader.fail(&node, key, "a provenance value is a string, a number, a boolean or an array of them");
 }
 
-/// Every entry of [source] but kind, citation and doi, by key path, in file order.
+/// Every entry of [source] but kind, citation and doi, by key path, in key order.
 void read_provenance(const ModelReader& reader, const toml::table& table, const std::string& prefix,
                      std::vector<ProvenanceEntry>& out) {
   for (auto&& [key, node] : table) {
@@ -341,9 +339,9 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   ModelReader root(origin, root_table, "");
   const toml::node& schema_node = root.require("schema");
   const std::string schema = root.string("schema");
-  if (schema != schema_id) {
+  if (schema != model_schema) {
     root.fail(&schema_node, "schema",
-              "unknown schema \"" + schema + "\" (this library reads \"" + std::string(schema_id) + "\")");
+              "unknown schema \"" + schema + "\" (this library reads \"" + std::string(model_schema) + "\")");
   }
   ModelData data;
   data.origin = origin;

@@ -2,16 +2,12 @@
 // model_file.cpp reads. Sections come in the reader's order, each written by toml++ (keys sorted).
 #include "model_contents.hpp"
 #include "toml.hpp"
-#include "validate.hpp"
 
-#include <cstdio>
 #include <map>
 #include <sstream>
 
 namespace splash::detail {
 namespace {
-
-constexpr const char* schema_id = "splash-model/1";
 
 toml::array numbers(std::initializer_list<double> values) {
   toml::array a;
@@ -131,7 +127,7 @@ void section(std::ostream& out, const char* key, toml::table table) {
 
 std::string write_model_toml(const ModelContents& m) {
   std::ostringstream out;
-  out << toml::table{{"schema", schema_id}} << "\n" << toml::table{{"name", m.name}} << "\n";
+  out << toml::table{{"schema", std::string(model_schema)}} << "\n" << toml::table{{"name", m.name}} << "\n";
   if (!m.description.empty()) out << toml::table{{"description", m.description}} << "\n";
   section(out, "source", source_table(m));
   section(out, "rebound", toml::table{{"A", m.rebound.A}, {"B", m.rebound.B}, {"A_z", m.rebound.A_z}, {"B_z", m.rebound.B_z}});
