@@ -1,7 +1,6 @@
 #include "commands.hpp"
 
 #include "fit/calibration.hpp"
-#include "fit/cross_validation.hpp"
 #include "fit/summary.hpp"
 #include "report/report.hpp"
 #include "results/run_manifest.hpp"
@@ -18,7 +17,6 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
-#include <optional>
 
 namespace calibrate {
 namespace {
@@ -53,16 +51,11 @@ void fit(const FitOptions& o) {
     if (!wet) throw results::ResultsError("--check compares wet beds with a fitted cohesion law: the fit is dry");
   }
   const std::string name = std::filesystem::path(o.output).stem().string();
-  fit::Calibration c = fit::calibrate(o.results, name, o.bootstrap, today());
-  std::optional<fit::CrossValidation> validation;
-  if (o.validate) {
-    validation = fit::cross_validate(c);
-    fit::record_skill(c.model, *validation);
-  }
+  const fit::Calibration c = fit::calibrate(o.results, name, o.bootstrap, today(), o.validate);
   write_model(c.model, o.output);
   std::fputs(fit::summary_text(c, o.output).c_str(), stdout);
-  if (validation) std::fputs(fit::validation_text(*validation).c_str(), stdout);
-  if (!o.report_dir.empty()) report::write_report(c, o.output, o.report_dir, o.checks, validation ? &*validation : nullptr);
+  if (c.validation) std::fputs(fit::validation_text(*c.validation).c_str(), stdout);
+  if (!o.report_dir.empty()) report::write_report(c, o.output, o.report_dir, o.checks);
 }
 
 }  // namespace

@@ -67,8 +67,7 @@ void fit_distributions(Calibration& c, const Estimate& A, const Estimate& B, con
   }
 }
 
-void calibrate_dry(Calibration& c, const RecordsByPacking& by_packing, int bootstrap, const std::string& name,
-                   const std::string& date) {
+void calibrate_dry(Calibration& c, const RecordsByPacking& by_packing, int bootstrap) {
   const FittedRun& run = c.runs.front();
   for (const auto& bed : run.run.beds) {
     if (bed.k_n != run.run.beds.front().k_n || bed.dt != run.run.beds.front().dt) {
@@ -79,12 +78,10 @@ void calibrate_dry(Calibration& c, const RecordsByPacking& by_packing, int boots
   c.dry_packings = fit_each_packing<DryFit>(by_packing, [](const auto& r) { return fit_dry(r, 0); });
   add_packing_spread(f, c.dry_packings.fits, {&DryFit::A, &DryFit::B, &DryFit::A_z, &DryFit::B_z, &DryFit::fr_c, &DryFit::alpha});
   fit_distributions(c, f.A, f.B, f.A_z, f.B_z);
-  c.model = dry_model(name, f, c.events ? &*c.events : nullptr, run, date);
   c.dry = std::move(f);
 }
 
-void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int bootstrap, const std::string& name,
-                   const std::string& date) {
+void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int bootstrap) {
   CohesiveFit f = fit_cohesive(c.records, bootstrap, c.runs.front().run.seed);
   c.wet_packings = fit_each_packing<CohesiveFit>(by_packing, [](const auto& r) { return fit_cohesive(r, 0); });
   const auto& packings = c.wet_packings.fits;
@@ -99,14 +96,13 @@ void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int boots
   }
   add_series_spread(f, c.wet_packings);
   fit_distributions(c, f.A, f.B, f.A_z, f.B_z);
-  c.model = moist_model(name, f, c.events ? &*c.events : nullptr, c.runs, date);
   c.wet = std::move(f);
 }
 
 }  // namespace
 
 Calibration calibrate(const std::vector<std::string>& folders, const std::string& name, int bootstrap,
-                      const std::string& date) {
+                      const std::string& date, bool validate) {
   Calibration c;
   RecordsByPacking by_packing;
   for (const auto& folder : folders) {
@@ -119,12 +115,17 @@ Calibration calibrate(const std::vector<std::string>& folders, const std::string
   }
   const bool wet = std::any_of(c.runs.begin(), c.runs.end(), [](const auto& r) { return results::has_wet_beds(r.run); });
   if (wet) {
-    calibrate_wet(c, by_packing, bootstrap, name, date);
+    calibrate_wet(c, by_packing, bootstrap);
   } else if (folders.size() == 1) {
-    calibrate_dry(c, by_packing, bootstrap, name, date);
+    calibrate_dry(c, by_packing, bootstrap);
   } else {
     throw results::ResultsError("a dry fit takes one results folder (several are fitted together only for wet beds)");
   }
+  if (validate) c.validation = cross_validate(c);
+  const EventFit* events = c.events ? &*c.events : nullptr;
+  const CrossValidation* validation = c.validation ? &*c.validation : nullptr;
+  c.model = c.dry ? dry_model(name, *c.dry, events, c.runs.front(), date, validation)
+                  : moist_model(name, *c.wet, events, c.runs, date, validation);
   return c;
 }
 

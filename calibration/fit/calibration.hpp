@@ -6,6 +6,7 @@
 #define FIT_CALIBRATION_HPP
 
 #include "cohesive_fit.hpp"
+#include "cross_validation.hpp"
 #include "dry_fit.hpp"
 #include "event_fit.hpp"
 #include "fitted_model.hpp"
@@ -37,15 +38,17 @@ struct Calibration {
   /// The distributions, or why they were not fitted (too few records).
   std::optional<EventFit> events;
   std::string events_problem;
-  splash::detail::ModelContents model;
+  std::optional<CrossValidation> validation;  ///< when asked for (`validate`)
+  splash::detail::ModelContents model;        ///< with the validation's skill when there is one
 };
 
 /// Calibrates the model `name` (dated `date`, YYYY-MM-DD) on the results `folders` with `bootstrap`
 /// refits for the errors. Throws results::ResultsError for folders that cannot be fitted together (not
 /// results folders, empty, several dry ones, stiffnesses or rises that differ) and FitError when a
-/// law cannot be fitted.
+/// law cannot be fitted. With `validate`, also cross-validates the laws (cross_validate) and records
+/// the skill in the model, whose refit command then says --validate.
 Calibration calibrate(const std::vector<std::string>& folders, const std::string& name, int bootstrap,
-                      const std::string& date);
+                      const std::string& date, bool validate = false);
 
 }  // namespace fit
 

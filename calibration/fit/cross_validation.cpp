@@ -1,5 +1,7 @@
 #include "cross_validation.hpp"
 
+#include "calibration.hpp"
+
 #include "least_squares.hpp"  // FitError
 
 #include <splash/model.hpp>
@@ -239,13 +241,6 @@ CrossValidation cross_validate(const Calibration& c) {
 }
 
 void record_skill(splash::detail::ModelContents& model, const CrossValidation& v) {
-  // The refit command says --validate, so that refitting writes these entries again.
-  for (auto& entry : model.provenance) {
-    auto* command = std::get_if<std::string>(&entry.value);
-    if (entry.path == "refit" && command && command->find(" --validate") == std::string::npos) {
-      command->insert(command->rfind(" -o "), " --validate");
-    }
-  }
   auto number = [&](const std::string& path, double x) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.4g", x);  // a share or a z: four digits say all there is

@@ -10,13 +10,17 @@
 #ifndef FIT_CROSS_VALIDATION_HPP
 #define FIT_CROSS_VALIDATION_HPP
 
-#include "calibration.hpp"
+#include "results/records.hpp"
+
+#include "model_contents.hpp"  // src/internal
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace fit {
+
+struct Calibration;
 
 /// Where a point lies on the law's ejecta line: below its threshold, near it (Fr < 1.5 Fr_c), far above.
 enum class Regime { below, near, far };
@@ -72,8 +76,7 @@ CrossValidation cross_validate(const Calibration& c);
 
 /// Records the cross-validated skill in the model's provenance ([source.fit.validation],
 /// docs/model-format.md): the packings' spread, and for each kind of fold and each of N_ej, e and e_z
-/// the share of points with Fr >= 20 within 1 and 2 of the spread band, and the worst; and adds
-/// --validate to the model's refit command.
+/// the share of points with Fr >= 20 within 1 and 2 of the spread band, and the worst.
 void record_skill(splash::detail::ModelContents& model, const CrossValidation& v);
 
 }  // namespace fit

@@ -1,5 +1,7 @@
 #include "fitted_model.hpp"
 
+#include "cross_validation.hpp"  // record_skill
+
 #include <splash/units.hpp>
 #include <splash/version.hpp>
 
@@ -32,6 +34,7 @@ struct Laws {
   Estimate A, B, A_z, B_z, fr_c0, alpha;
   const CohesiveFit* cohesion = nullptr;  ///< absent for a dry model
   const EventFit* events = nullptr;       ///< absent when the distributions were not fitted
+  const CrossValidation* validation = nullptr;  ///< absent when the fit was not cross-validated
   std::size_t impacts = 0, rebounds = 0;
   int bootstrap_samples = 0;
   std::string description;
@@ -76,8 +79,10 @@ void add_provenance(Contents& c, const std::string& name, const Laws& f, const s
   c.count("impacts", f.impacts);
   c.count("rebounds", f.rebounds);
   c.provenance("bootstrap_samples", static_cast<std::int64_t>(f.bootstrap_samples));
+  // The command that rewrites this file: with --validate when it holds the validation's skill.
   c.provenance("refit", "splash-calibrate fit " + join(runs, [](const auto& r) { return r.folder; }, " ") +
-                            " --bootstrap " + std::to_string(f.bootstrap_samples) + " -o models/" + name + ".toml");
+                            " --bootstrap " + std::to_string(f.bootstrap_samples) + (f.validation ? " --validate" : "") +
+                            " -o models/" + name + ".toml");
   double kn_lo = HUGE_VAL, kn_hi = -HUGE_VAL;
   std::set<std::int64_t> seeds;
   for (const auto& r : runs) {
@@ -199,6 +204,7 @@ ModelContents model(const std::string& name, const Laws& f, const std::vector<Fi
   c.error("ejecta.alpha", f.alpha.uncertainty());
   if (f.cohesion) add_cohesion(m, c, *f.cohesion);
   if (f.events) add_distributions(m, c, *f.events);
+  if (f.validation) record_skill(m, *f.validation);
 
   // The calibrated range: the campaigns' impacts and beds (a bed without bridges is the dry limit,
   // Co = 0, whatever its nominal Co).
@@ -237,16 +243,16 @@ FittedRun fitted_run(const std::string& folder, const results::RunManifest& run,
 }
 
 ModelContents dry_model(const std::string& name, const DryFit& f, const EventFit* events, const FittedRun& run,
-                        const std::string& date) {
-  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c, f.alpha, nullptr, events, f.impacts, f.rebounds, f.bootstrap_samples,
+                        const std::string& date, const CrossValidation* validation) {
+  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c, f.alpha, nullptr, events, validation, f.impacts, f.rebounds, f.bootstrap_samples,
             "This project's 2D DEM, dry bed: Eqs. 8-11 fitted to " + std::to_string(f.impacts) + " impacts (" +
                 std::to_string(f.rebounds) + " rebounds) of campaign " + run.run.campaign};
   return model(name, laws, {run}, date);
 }
 
 ModelContents moist_model(const std::string& name, const CohesiveFit& f, const EventFit* events,
-                          const std::vector<FittedRun>& runs, const std::string& date) {
-  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c0, f.alpha, &f, events, f.impacts, f.rebounds, f.bootstrap_samples,
+                          const std::vector<FittedRun>& runs, const std::string& date, const CrossValidation* validation) {
+  Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c0, f.alpha, &f, events, validation, f.impacts, f.rebounds, f.bootstrap_samples,
             "This project's 2D DEM, wet beds: Eqs. 8-11 and the combined cohesion law of Eqs. 22-24 fitted to " +
                 std::to_string(f.impacts) + " impacts (" + std::to_string(f.rebounds) + " rebounds) of campaigns " +
                 join(runs, [](const auto& r) { return r.run.campaign; })};

@@ -18,6 +18,8 @@
 
 namespace fit {
 
+struct CrossValidation;
+
 /// One results folder a model was fitted to: where it is, what ran, and the impacts' span.
 struct FittedRun {
   std::string folder;        ///< as given to the fit (the model's refit command names it)
@@ -31,14 +33,16 @@ FittedRun fitted_run(const std::string& folder, const results::RunManifest& run,
                      const std::vector<results::ImpactRecord>& impacts);
 
 /// The model of a dry-bed fit of one run's results, named `name`, dated `date` (YYYY-MM-DD), with the
-/// [distributions] of `events` when it is given.
+/// [distributions] of `events` and the skill of `validation` ([source.fit.validation]) when given.
 splash::detail::ModelContents dry_model(const std::string& name, const DryFit& fit, const EventFit* events,
-                                        const FittedRun& run, const std::string& date);
+                                        const FittedRun& run, const std::string& date,
+                                        const CrossValidation* validation = nullptr);
 
 /// The model of a wet-bed fit of the results of `runs` (the combined law of Eqs. 22-24; parameters
 /// the campaigns could not constrain are the paper's, and [source.fit] says which).
 splash::detail::ModelContents moist_model(const std::string& name, const CohesiveFit& fit, const EventFit* events,
-                                          const std::vector<FittedRun>& runs, const std::string& date);
+                                          const std::vector<FittedRun>& runs, const std::string& date,
+                                          const CrossValidation* validation = nullptr);
 
 }  // namespace fit
 

@@ -59,11 +59,11 @@ void write_model_sample(const std::string& folder, const std::string& model_file
 }  // namespace
 
 void write_report(const fit::Calibration& c, const std::string& model_path, const std::string& dir,
-                  const std::vector<std::string>& checks, const fit::CrossValidation* validation) {
+                  const std::vector<std::string>& checks) {
   std::filesystem::create_directories(dir);
   {
     nlohmann::ordered_json summary = fit::summary_json(c, model_path);
-    if (validation) summary["validation"] = fit::validation_json(*validation);
+    if (c.validation) summary["validation"] = fit::validation_json(*c.validation);
     std::ofstream json(dir + "/fit.json");
     json << summary.dump(1) << "\n";
     if (!json.flush()) throw ReportError("cannot write " + dir + "/fit.json");

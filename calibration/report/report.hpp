@@ -5,7 +5,6 @@
 #define REPORT_REPORT_HPP
 
 #include "fit/calibration.hpp"
-#include "fit/cross_validation.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -22,10 +21,10 @@ class ReportError : public std::runtime_error {
 /// Writes DIR/fit.json and has the scripts draw DIR's figures and report.md: Sec. III's (a dry fit) or
 /// Sec. IV's (a wet one, with the `checks` folders, beds not fitted on, set against the law), and,
 /// with distributions, DEM histograms against events sampled from the model at `model_path` (written
-/// to DIR/model-sample as a results folder). A cross-validation, when given, goes into fit.json
-/// ("validation"). Throws ReportError if a script fails.
+/// to DIR/model-sample as a results folder). The calibration's cross-validation, when it has one,
+/// goes into fit.json ("validation"). Throws ReportError if a script fails.
 void write_report(const fit::Calibration& c, const std::string& model_path, const std::string& dir,
-                  const std::vector<std::string>& checks, const fit::CrossValidation* validation = nullptr);
+                  const std::vector<std::string>& checks);
 
 }  // namespace report
 

@@ -1,5 +1,6 @@
 // Cross-validation of a calibration (calibration/fit/cross_validation.hpp): the skill it reports, and
 // that leaving a packing out tells a law that holds for every packing from one that does not.
+#include "fit/calibration.hpp"
 #include "fit/cross_validation.hpp"
 #include "synthetic_run.hpp"
 
