@@ -7,10 +7,11 @@ import numpy as np
 
 
 def load_impacts(folder):
-    """One dict per impact: fr, theta (deg), co, omega, rebound (bool), e, e_z, n_ej."""
+    """One dict per impact: packing (its seed), fr, theta (deg), co, omega, rebound (bool), e, e_z, n_ej."""
     with open(os.path.join(folder, "impacts.csv"), newline="") as f:
         return [
             {
+                "packing": int(r["packing"]),
                 "fr": float(r["fr"]),
                 "theta": float(r["theta_deg"]),
                 "co": float(r["co"]),

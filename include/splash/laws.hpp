@@ -26,10 +26,18 @@ struct ReboundLaw {
 };
 
 /// Ejecta of a cohesionless bed, Eqs. 10-11: N_ej = N0(theta) (Fr - Fr_c0) above the threshold, zero below,
-/// with N0 = alpha (1 - e(theta)^2), the fraction of the impact energy left in the bed.
+/// with N0 = alpha (1 - e(theta)^2), the fraction of the impact energy left in the bed. Two optional
+/// terms (docs/theory.md, "Smooth onset and angle-dependent threshold"), both 0 in the paper's law:
+///   - a smooth onset of width w: N_ej = N0 Fr_c w [s((Fr/Fr_c - 1)/w) - s(-1/w)], s(y) = ln(1 + e^y),
+///     which is 0 at Fr = 0, tends to the line N0 (Fr - Fr_c) - N0 Fr_c w s(-1/w) far above Fr_c and to
+///     the hinge as w -> 0 (a DEM's N_ej(Fr) curves up into its line instead of breaking);
+///   - a threshold that depends on the angle through the energy the bed takes: Fr_c is multiplied by
+///     (1 - e(theta)^2)^-gamma (gamma = 1/2: a threshold on (1 - e^2) Fr^2).
 struct EjectaLaw {
-  double fr_c0 = 12.0;  ///< threshold Froude number of a dry bed
+  double fr_c0 = 12.0;  ///< threshold Froude number of a dry bed (times (1 - e^2)^-gamma when gamma > 0)
   double alpha = 0.61;  ///< ejecta per unit Froude number per unit energy fraction
+  double onset_width = 0.0;               ///< w >= 0, relative to Fr_c; 0: the hinge of Eq. 10
+  double threshold_angle_exponent = 0.0;  ///< gamma >= 0; 0: a threshold that does not depend on the angle
 };
 
 /// The form of a cohesion law.
@@ -39,7 +47,14 @@ enum class CohesionForm : std::int32_t {
   /// the ejecta count by sqrt(g / g_eff): N0 = N0^(0) / sqrt(1 + Co), Fr_c = Fr_c0, at any Omega (Co,
   /// the bonding force over the weight, is COMSALT's 6 beta / (pi rho_p g d^2); docs/distributions.md).
   /// The power laws' fields are then unused.
-  effective_gravity = 1
+  effective_gravity = 1,
+  /// The power laws of Eqs. 22-23 joined smoothly to the cohesionless values instead of clipped at them
+  /// (the fields of CohesionLaw below, with beta_frc, beta_n0 > 0): Fr_c = Fr_c0 (1 + X_F),
+  /// N0 = N0^(0) / (1 + X_N), X_F = (Co/Co_c0)^beta_frc (Omega/Omega0)^delta_frc and X_N the same with
+  /// N0's break and exponents. Far above a break each is the paper's power law; below it the factor
+  /// tends to 1 as Co -> 0, and at the break it is 2 (or 1/2). On this project's DEM beds it predicts
+  /// left-out beds better than the clipped form (docs/reproduction/sec4.md).
+  smooth_power_laws = 2
 };
 
 /// Cohesion scalings, Eqs. 22-24 (combined form; Eqs. 13-14 and 20-21 are its one-variable cuts):
@@ -91,13 +106,21 @@ SPLASH_API double ejecta_slope_cohesionless(const EjectaLaw& law, double e);
 /// Eq. 10, N_ej = n0 max(0, Fr - fr_c) for any slope n0 >= 0 and threshold fr_c >= 0.
 SPLASH_API double ejecta_mean_linear(double n0, double fr, double fr_c);
 
+/// Eq. 10 with the law's onset: the hinge of ejecta_mean_linear for onset_width = 0, else its smooth
+/// onset (EjectaLaw). n0 >= 0 is the slope far above the threshold fr_c >= 0 (at the impact's angle).
+SPLASH_API double ejecta_mean(const EjectaLaw& law, double n0, double fr, double fr_c);
+
+/// The threshold at an impact of mean restitution e in [0, 1]: fr_c (1 - e^2)^-gamma (EjectaLaw);
+/// fr_c itself for gamma = 0, +infinity at e = 1 with gamma > 0 (no energy left in the bed).
+SPLASH_API double threshold_at_restitution(const EjectaLaw& law, double fr_c, double e);
+
 /// Eq. 24 (= Eq. 30 with the paper's exponents): Co_c(Omega) = Co_c0 (Omega/Omega0)^(-delta_frc/beta_frc),
 /// the cohesion number above which Fr_c rises; +infinity at Omega = 0. With beta_frc = 0 (a threshold
 /// that does not rise with Co) the break is N0's, delta_n0/beta_n0; with beta_n0 = 0 too, +infinity.
 /// An effective gravity departs from the cohesionless law at any Co > 0: 0.
 SPLASH_API double critical_cohesion_number(const CohesionLaw& law, double omega);
 
-/// Eqs. 22-23 as factors on the cohesionless Fr_c0 and N0^(0).
+/// Eqs. 22-23 (or their smooth form) as factors on the cohesionless Fr_c0 and N0^(0).
 SPLASH_API CohesionFactors cohesion_factors(const CohesionLaw& law, double co, double omega);
 
 /// Modified Froude number Fr* of Eqs. 15 and 26, defined so that N_ej = N0^(0) (Fr* - Fr_c0) (Eq. 25)

@@ -64,9 +64,9 @@ enum class Regime : std::int32_t {
 
 /// Mean ejecta of one impact, with the quantities that produced it.
 struct EjectaMean {
-  double n_ej = 0.0;     ///< mean number of ejected grains, N0 max(0, Fr - Fr_c)
-  double fr_c = 0.0;     ///< threshold Froude number for this bed
-  double n0 = 0.0;       ///< slope dN_ej/dFr for this bed and angle
+  double n_ej = 0.0;     ///< mean number of ejected grains, N0 max(0, Fr - Fr_c) (or its smooth onset, EjectaLaw)
+  double fr_c = 0.0;     ///< threshold Froude number for this bed and angle
+  double n0 = 0.0;       ///< slope dN_ej/dFr for this bed and angle (far above Fr_c, for a smooth onset)
   double fr_star = 0.0;  ///< modified Froude number (Eq. 26 as corrected in docs/theory.md)
   Regime regime = Regime::cohesionless;
 };
@@ -149,7 +149,8 @@ class SPLASH_API Bed {
  public:
   double co() const noexcept { return co_; }
   double omega() const noexcept { return omega_; }
-  /// Threshold Froude number of this bed.
+  /// Threshold Froude number of this bed; a law whose threshold depends on the angle
+  /// (EjectaLaw::threshold_angle_exponent) multiplies it by (1 - e^2)^-gamma (EjectaMean::fr_c).
   double fr_c() const noexcept { return fr_c_; }
   Regime regime() const noexcept { return factors_.cohesive ? Regime::cohesive : Regime::cohesionless; }
 

@@ -281,9 +281,11 @@ EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
   }
   std::visit([](const auto& d) { cdf(d, 0.0); }, fr);  // checks the family's parameters, naming the bad one
   const SpeedVariable x = std::visit([](const auto& d) { return speed_variable(d); }, fr);
-  // Cut at the bed's threshold, where N_ej has its kink, so that each piece is smooth and
+  // Cut at the threshold at this angle, where a hinge has its kink, so that each piece is smooth and
   // Gauss-Legendre converges fast.
-  const double x_c = fr_c_ > 0.0 ? x.x_of(fr_c_) : -HUGE_VAL;
+  const double e = detail::restitution(model_->data.rebound, detail::sin_impact_angle(theta));
+  const double fr_c = detail::threshold_at(model_->data.ejecta, fr_c_, e);
+  const double x_c = fr_c > 0.0 && fr_c < HUGE_VAL ? x.x_of(fr_c) : -HUGE_VAL;
   Average average;
   for (const auto& [a, b] : {std::pair{x.lo, std::fmin(x_c, x.hi)}, std::pair{std::fmax(x_c, x.lo), x.hi}}) {
     if (!(b > a)) continue;

@@ -1,4 +1,4 @@
-// What a model file says (schema splash-model/1, docs/model-format.md), as plain data: the reader
+// What a model file says (schemas splash-model/1 and /2, docs/model-format.md), as plain data: the reader
 // (src/model/model_file.cpp) fills it and the writer (src/model/model_writer.cpp) writes it back, so the format lives in
 // one place and the calibration only assembles these values. A model adds to it the constants its
 // sampler derives (src/model/model_impl.hpp).
@@ -19,8 +19,18 @@
 
 namespace splash::detail {
 
-/// The schema a model file declares (`schema = "splash-model/1"`), read and written.
-inline constexpr std::string_view model_schema = "splash-model/1";
+/// The schemas a model file may declare: version 1, the paper's laws, and version 2, which adds the
+/// smooth onset, the angle-dependent threshold and the smooth cohesion form (docs/model-format.md).
+/// Both are read; the writer declares the first that holds the model, so a file that uses none of
+/// version 2's terms stays readable by a version-1 reader.
+inline constexpr std::string_view model_schema_v1 = "splash-model/1";
+inline constexpr std::string_view model_schema_v2 = "splash-model/2";
+
+/// Whether `ejecta` and `cohesion` need schema version 2.
+inline bool needs_schema_v2(const EjectaLaw& ejecta, const std::optional<CohesionLaw>& cohesion) {
+  return ejecta.onset_width != 0.0 || ejecta.threshold_angle_exponent != 0.0 ||
+         (cohesion && cohesion->form == CohesionForm::smooth_power_laws);
+}
 
 /// A provenance value of [source]: a string, a number, a boolean, or an array of one of them.
 using ProvenanceValue = std::variant<std::string, std::int64_t, double, bool, std::vector<std::string>,
@@ -55,7 +65,7 @@ struct ModelContents {
   bool has_distributions() const noexcept { return !std::holds_alternative<std::monostate>(families); }
 };
 
-/// Reads and checks model text (TOML, schema splash-model/1); `origin` names it in errors. Throws
+/// Reads and checks model text (TOML, schema splash-model/1 or /2); `origin` names it in errors. Throws
 /// ModelFileError naming the file, line and key of a bad entry.
 ModelContents read_model_toml(std::string_view text, const std::string& origin);
 

@@ -1,4 +1,4 @@
-// The formulas of the splash laws (Eqs. 7-11, 22-24, 31), once each, with no input checks: the public
+// The formulas of the splash laws (Eqs. 7-11, 22-24, 31, and their smooth forms), once each, with no input checks: the public
 // functions (laws.cpp) and the model's hot loops (model.cpp) validate first and then call these.
 #ifndef SPLASH_LAWS_LAW_KERNELS_HPP
 #define SPLASH_LAWS_LAW_KERNELS_HPP
@@ -33,6 +33,30 @@ inline double linear_ejecta(double n0, double fr, double fr_c) {
   return n0 * (excess > 0.0 ? excess : 0.0);
 }
 
+/// The paper's law: a hinge at a threshold that does not depend on the angle.
+inline bool is_hinge(const EjectaLaw& law) { return law.onset_width == 0.0 && law.threshold_angle_exponent == 0.0; }
+
+/// ln(1 + e^y) without overflow, and without losing the small values far below 0.
+inline double softplus(double y) { return (y > 0.0 ? y : 0.0) + std::log1p(std::exp(-std::fabs(y))); }
+
+/// Eq. 10 with the law's onset (EjectaLaw): the hinge for a zero width or a zero threshold (nothing to
+/// smooth), else the smooth onset, exactly 0 at Fr = 0.
+inline double ejecta_with_onset(const EjectaLaw& law, double n0, double fr, double fr_c) {
+  const double w = law.onset_width;
+  if (!(w > 0.0) || !(fr_c > 0.0)) return linear_ejecta(n0, fr, fr_c);
+  if (!(fr_c < std::numeric_limits<double>::infinity())) return 0.0;  // no energy left in the bed
+  const double scale = w * fr_c;
+  return n0 * scale * (softplus((fr - fr_c) / scale) - softplus(-1.0 / w));
+}
+
+/// The threshold at an impact of mean restitution e: fr_c (1 - e^2)^-gamma, +infinity where the bed
+/// takes no energy (the slope is then 0 too).
+inline double threshold_at(const EjectaLaw& law, double fr_c, double e) {
+  if (law.threshold_angle_exponent == 0.0) return fr_c;
+  const double fraction = 1.0 - e * e;
+  return fraction > 0.0 ? fr_c * std::pow(fraction, -law.threshold_angle_exponent) : std::numeric_limits<double>::infinity();
+}
+
 /// N0's critical cohesion number at Omega0: its own where the law gives one, else the law's one break.
 inline double n0_break(const CohesionLaw& law) { return law.co_c0_n0 > 0.0 ? law.co_c0_n0 : law.co_c0; }
 
@@ -46,8 +70,8 @@ inline double critical_cohesion(const CohesionLaw& law, double omega) {
   return std::numeric_limits<double>::infinity();
 }
 
-/// Eqs. 22-23, each clipped at its cohesionless value so that it is continuous at its break; or an
-/// effective gravity, whose Co need not come from liquid bridges (Omega does not enter).
+/// Eqs. 22-23, each clipped at its cohesionless value so that it is continuous at its break, or joined
+/// to it smoothly (CohesionForm::smooth_power_laws); or an effective gravity, whose Co need not come from liquid bridges (Omega does not enter).
 inline CohesionFactors cohesion(const CohesionLaw& law, double co, double omega) {
   CohesionFactors out;
   if (law.form == CohesionForm::effective_gravity) {
@@ -58,6 +82,14 @@ inline CohesionFactors cohesion(const CohesionLaw& law, double co, double omega)
   if (omega <= 0.0 || co <= 0.0) return out;  // no bridges, or no capillary force: cohesionless
   const double log_co = std::log(co / law.co_c0);
   const double log_omega = std::log(omega / law.omega0);
+  if (law.form == CohesionForm::smooth_power_laws) {
+    const double x_frc = std::exp(law.beta_frc * log_co + law.delta_frc * log_omega);
+    const double x_n0 = std::exp(law.beta_n0 * std::log(co / n0_break(law)) + law.delta_n0 * log_omega);
+    out.fr_c_factor = 1.0 + x_frc;
+    out.n0_factor = 1.0 / (1.0 + x_n0);
+    out.cohesive = true;
+    return out;
+  }
   const double rise = std::exp(law.beta_frc * log_co + law.delta_frc * log_omega);
   const bool same_law = law.beta_n0 == law.beta_frc && law.delta_n0 == law.delta_frc && n0_break(law) == law.co_c0;
   const double log_co_n0 = n0_break(law) == law.co_c0 ? log_co : std::log(co / n0_break(law));

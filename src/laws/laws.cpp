@@ -34,6 +34,32 @@ double ejecta_mean_linear(double n0, double fr, double fr_c) {
   return detail::linear_ejecta(n0, fr, fr_c);
 }
 
+namespace {
+void check_onset_terms(const EjectaLaw& law) {
+  if (!(law.onset_width >= 0.0 && law.onset_width <= 1e300)) {
+    detail::throw_invalid("onset_width", -1, law.onset_width, "the onset width must be finite and >= 0");
+  }
+  if (!(law.threshold_angle_exponent >= 0.0 && law.threshold_angle_exponent <= 1e300)) {
+    detail::throw_invalid("threshold_angle_exponent", -1, law.threshold_angle_exponent, "gamma must be finite and >= 0");
+  }
+}
+}  // namespace
+
+double ejecta_mean(const EjectaLaw& law, double n0, double fr, double fr_c) {
+  check_onset_terms(law);
+  if (!(n0 >= 0.0 && n0 <= 1e300)) detail::throw_invalid("n0", -1, n0, "the ejecta slope must be finite and >= 0");
+  detail::check_froude(fr);
+  detail::check_froude(fr_c, "Fr_c");
+  return detail::ejecta_with_onset(law, n0, fr, fr_c);
+}
+
+double threshold_at_restitution(const EjectaLaw& law, double fr_c, double e) {
+  check_onset_terms(law);
+  if (!(e >= 0.0 && e <= 1.0)) detail::throw_invalid("e", -1, e, "a mean restitution coefficient must be in [0, 1]");
+  detail::check_froude(fr_c, "Fr_c");
+  return detail::threshold_at(law, fr_c, e);
+}
+
 double critical_cohesion_number(const CohesionLaw& law, double omega) {
   detail::check_liquid(omega);
   return detail::critical_cohesion(law, omega);

@@ -101,7 +101,7 @@ struct BedLoopResult {
   int outside;  ///< some input is outside the calibrated range
 };
 
-/// The hot loop of Bed::ejecta. One pass without branches over local copies of the parameters (so the
+/// The hot loop of Bed::ejecta, for the paper's hinge (Eq. 10). One pass without branches over local copies of the parameters (so the
 /// compiler need not assume n_ej aliases them); validity and range flags are accumulated and the
 /// caller looks up the offending element afterwards. It vectorises, and is cloned for AVX2 and
 /// AVX-512 with the best chosen at load time; contraction into FMA is off (CMakeLists.txt), so every
@@ -304,6 +304,11 @@ void Bed::ejecta(std::size_t n, const double* fr, const double* theta, double* n
       check_range(impl, Variable::fr, fr[i], static_cast<std::ptrdiff_t>(i));
       check_range(impl, Variable::theta, theta[i], static_cast<std::ptrdiff_t>(i));
     }
+  }
+  // A smooth onset or an angle-dependent threshold takes logarithms and powers that libm computes a
+  // call at a time: the vectorised pass above gave the validity and range flags, and this one the counts.
+  if (!detail::is_hinge(impl.data.ejecta)) {
+    for (std::size_t i = 0; i < n; ++i) n_ej[i] = evaluate_ejecta(impl.data, factors_, fr_c_, fr[i], theta[i]).n_ej;
   }
 }
 

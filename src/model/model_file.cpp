@@ -102,16 +102,30 @@ ReboundLaw read_rebound(ModelReader& root) {
   return law;
 }
 
-EjectaLaw read_ejecta(ModelReader& root) {
+/// Refuses a key of schema version 2 in a file that declares version 1.
+void require_v2(ModelReader& reader, int schema, std::string_view key) {
+  if (schema < 2) {
+    reader.fail(reader.find(key), key, "needs schema = \"" + std::string(model_schema_v2) + "\" (this file declares \"" +
+                                           std::string(model_schema_v1) + "\")");
+  }
+}
+
+EjectaLaw read_ejecta(ModelReader& root, int schema) {
   ModelReader reader(root.origin(), *root.subtable("ejecta", true), "ejecta");
   EjectaLaw law;
   law.fr_c0 = reader.number("Fr_c0", non_negative, ">= 0");
   law.alpha = reader.number("alpha", positive, "> 0");
-  reader.reject_unknown({"Fr_c0", "alpha"});
+  for (const auto& [key, field] : {std::pair{"onset_width", &EjectaLaw::onset_width},
+                                   std::pair{"threshold_angle_exponent", &EjectaLaw::threshold_angle_exponent}}) {
+    if (!reader.find(key)) continue;
+    require_v2(reader, schema, key);
+    law.*field = reader.number(key, [](double x) { return x >= 0.0 && x <= 100.0; }, "in [0, 100]");
+  }
+  reader.reject_unknown({"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent"});
   return law;
 }
 
-std::optional<CohesionLaw> read_cohesion(ModelReader& root) {
+std::optional<CohesionLaw> read_cohesion(ModelReader& root, int schema) {
   const toml::table* table = root.subtable("cohesion", false);
   if (!table) return std::nullopt;
   ModelReader reader(root.origin(), *table, "cohesion");
@@ -123,15 +137,22 @@ std::optional<CohesionLaw> read_cohesion(ModelReader& root) {
       reader.reject_unknown({"form"});
       return law;
     }
-    if (form != "power_laws") {
+    if (form == "smooth_power_laws") {
+      require_v2(reader, schema, "form");
+      law.form = CohesionForm::smooth_power_laws;
+    } else if (form != "power_laws") {
       reader.fail(reader.find("form"), "form",
-                  "unknown cohesion form \"" + form + "\" (expected power_laws or effective_gravity)");
+                  "unknown cohesion form \"" + form + "\" (expected power_laws, smooth_power_laws or effective_gravity)");
     }
   }
   law.co_c0 = reader.number("Co_c0", positive, "> 0");
   law.omega0 = reader.number("Omega0", [](double x) { return x > 0.0 && x < 1.0; }, "in (0, 1) (a mass fraction)");
-  law.beta_frc = reader.number("beta_Frc", non_negative, ">= 0");
-  law.beta_n0 = reader.number("beta_N0", non_negative, ">= 0");
+  // The smooth form's factors tend to the cohesionless law as Co -> 0 only with exponents > 0.
+  const bool smooth = law.form == CohesionForm::smooth_power_laws;
+  law.beta_frc = smooth ? reader.number("beta_Frc", positive, "> 0 (form smooth_power_laws)")
+                        : reader.number("beta_Frc", non_negative, ">= 0");
+  law.beta_n0 = smooth ? reader.number("beta_N0", positive, "> 0 (form smooth_power_laws)")
+                       : reader.number("beta_N0", non_negative, ">= 0");
   law.delta_frc = reader.number("delta_Frc", non_negative, ">= 0");
   law.delta_n0 = reader.number("delta_N0", non_negative, ">= 0");
   if (reader.find("Co_c0_N0")) law.co_c0_n0 = reader.number("Co_c0_N0", positive, "> 0");
@@ -296,7 +317,7 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
   };
   const Section sections[] = {
       {"rebound", {"A", "B", "A_z", "B_z"}},
-      {"ejecta", {"Fr_c0", "alpha"}},
+      {"ejecta", {"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent"}},
       {"cohesion", {"Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"}},
   };
   for (const Section& section : sections) {
@@ -338,10 +359,12 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   }
   ModelReader root(origin, root_table, "");
   const toml::node& schema_node = root.require("schema");
-  const std::string schema = root.string("schema");
-  if (schema != model_schema) {
+  const std::string schema_name = root.string("schema");
+  const int schema = schema_name == model_schema_v1 ? 1 : schema_name == model_schema_v2 ? 2 : 0;
+  if (schema == 0) {
     root.fail(&schema_node, "schema",
-              "unknown schema \"" + schema + "\" (this library reads \"" + std::string(model_schema) + "\")");
+              "unknown schema \"" + schema_name + "\" (this library reads \"" + std::string(model_schema_v1) + "\" and \"" +
+                  std::string(model_schema_v2) + "\")");
   }
   ModelData data;
   data.origin = origin;
@@ -350,8 +373,8 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   data.description = root.optional_string("description");
   data.source = read_source(root, data.provenance);
   data.rebound = read_rebound(root);
-  data.ejecta = read_ejecta(root);
-  data.cohesion = read_cohesion(root);
+  data.ejecta = read_ejecta(root, schema);
+  data.cohesion = read_cohesion(root, schema);
   read_distributions(root, data);
   if (const EventLaws* laws = data.event_laws()) {
     data.e_floor = normal_end(-1.0 / laws->e_cv);

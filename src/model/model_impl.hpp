@@ -45,14 +45,15 @@ struct ModelData : ModelContents {
 /// Parses and validates model text (TOML, schema splash-model/1). Throws ModelFileError.
 ModelData parse_model(std::string_view text, const std::string& origin);
 
-/// Ejecta of one impact once the bed's factors are known (validated inputs, no range policy).
+/// Ejecta of one impact once the bed's factors and threshold `fr_c` are known (validated inputs, no
+/// range policy): the threshold at the impact's angle, the slope and the law's onset.
 inline EjectaMean evaluate_ejecta(const ModelData& data, const CohesionFactors& factors, double fr_c, double fr,
                                   double theta) {
   const double e = restitution(data.rebound, sin_impact_angle(theta));
   EjectaMean out;
-  out.fr_c = fr_c;
+  out.fr_c = threshold_at(data.ejecta, fr_c, e);
   out.n0 = slope_cohesionless(data.ejecta, e) * factors.n0_factor;
-  out.n_ej = linear_ejecta(out.n0, fr, fr_c);
+  out.n_ej = ejecta_with_onset(data.ejecta, out.n0, fr, out.fr_c);
   out.fr_star = fr * factors.n0_factor;
   out.regime = factors.cohesive ? Regime::cohesive : Regime::cohesionless;
   return out;

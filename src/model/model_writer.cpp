@@ -65,6 +65,14 @@ toml::table cohesion_table(const CohesionLaw& c) {
   toml::table t{{"Co_c0", c.co_c0},         {"Omega0", c.omega0},       {"beta_Frc", c.beta_frc},
                 {"beta_N0", c.beta_n0},     {"delta_Frc", c.delta_frc}, {"delta_N0", c.delta_n0}};
   if (c.co_c0_n0 > 0.0) t.insert("Co_c0_N0", c.co_c0_n0);
+  if (c.form == CohesionForm::smooth_power_laws) t.insert("form", "smooth_power_laws");
+  return t;
+}
+
+toml::table ejecta_table(const EjectaLaw& e) {
+  toml::table t{{"Fr_c0", e.fr_c0}, {"alpha", e.alpha}};
+  if (e.onset_width != 0.0) t.insert("onset_width", e.onset_width);
+  if (e.threshold_angle_exponent != 0.0) t.insert("threshold_angle_exponent", e.threshold_angle_exponent);
   return t;
 }
 
@@ -127,11 +135,12 @@ void section(std::ostream& out, const char* key, toml::table table) {
 
 std::string write_model_toml(const ModelContents& m) {
   std::ostringstream out;
-  out << toml::table{{"schema", std::string(model_schema)}} << "\n" << toml::table{{"name", m.name}} << "\n";
+  const std::string_view schema = needs_schema_v2(m.ejecta, m.cohesion) ? model_schema_v2 : model_schema_v1;
+  out << toml::table{{"schema", std::string(schema)}} << "\n" << toml::table{{"name", m.name}} << "\n";
   if (!m.description.empty()) out << toml::table{{"description", m.description}} << "\n";
   section(out, "source", source_table(m));
   section(out, "rebound", toml::table{{"A", m.rebound.A}, {"B", m.rebound.B}, {"A_z", m.rebound.A_z}, {"B_z", m.rebound.B_z}});
-  section(out, "ejecta", toml::table{{"Fr_c0", m.ejecta.fr_c0}, {"alpha", m.ejecta.alpha}});
+  section(out, "ejecta", ejecta_table(m.ejecta));
   if (m.cohesion) section(out, "cohesion", cohesion_table(*m.cohesion));
   if (const EventLaws* l = m.event_laws()) section(out, "distributions", event_laws_table(*l));
   if (const ComsaltLaws* l = m.comsalt_laws()) section(out, "distributions", comsalt_table(*l));

@@ -143,12 +143,30 @@ TEST(ModelFile, RestitutionAboveOneInTheCalibratedRangeIsRefused) {
 
 TEST(ModelFile, UnknownSchemaIsRefused) {
   const std::string err = load_error(edited("splash-model/1", "splash-model/9"));
-  EXPECT_EQ(err, "models/test.toml:1: schema: unknown schema \"splash-model/9\" (this library reads \"splash-model/1\")");
+  EXPECT_EQ(err, "models/test.toml:1: schema: unknown schema \"splash-model/9\" (this library reads \"splash-model/1\" and "
+                 "\"splash-model/2\")");
+}
+
+TEST(ModelFile, SchemaTwoTermsNeedSchemaTwo) {
+  // A version-1 file means the paper's laws: a term of version 2 in it is refused, not read.
+  EXPECT_EQ(load_error(edited("alpha = 0.5", "alpha = 0.5\nonset_width = 0.5")),
+            "models/test.toml:23: ejecta.onset_width: needs schema = \"splash-model/2\" (this file declares \"splash-model/1\")");
+  const std::string smooth = edited("[cohesion]", "[cohesion]\nform = \"smooth_power_laws\"");
+  EXPECT_NE(load_error(smooth).find("cohesion.form: needs schema"), std::string::npos) << load_error(smooth);
+  // Declared, they load; the smooth form needs exponents > 0 (its factors tend to 1 as Co -> 0).
+  std::string v2 = smooth;
+  v2.replace(v2.find("splash-model/1"), 14, "splash-model/2");
+  EXPECT_EQ(load_error(v2), "");
+  EXPECT_EQ(splash::Model::from_toml(v2, "v2.toml").cohesion_law()->form, splash::CohesionForm::smooth_power_laws);
+  v2.replace(v2.find("beta_N0 = 0.45"), 14, "beta_N0 = 0.0");
+  EXPECT_NE(load_error(v2).find("cohesion.beta_N0: value 0 is out of range: must be > 0 (form smooth_power_laws)"), std::string::npos) << load_error(v2);
+  EXPECT_NE(load_error(edited("alpha = 0.5", "alpha = 0.5\nonset_width = -1")).find("needs schema"), std::string::npos);
 }
 
 TEST(ModelFile, UnknownKeyIsRefusedNotIgnored) {
   const std::string err = load_error(edited("alpha = 0.5", "alpha = 0.5\nalfa = 0.6"));
-  EXPECT_EQ(err, "models/test.toml:23: ejecta.alfa: unknown key (expected one of: Fr_c0, alpha)");
+  EXPECT_EQ(err, "models/test.toml:23: ejecta.alfa: unknown key (expected one of: Fr_c0, alpha, onset_width, "
+                 "threshold_angle_exponent)");
   EXPECT_NE(load_error(edited("[uncertainty.ejecta]\nalpha", "[uncertainty.ejecta]\nbeta")).find("uncertainty.ejecta.beta"),
             std::string::npos);
 }
