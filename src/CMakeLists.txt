@@ -42,6 +42,7 @@ add_library(splash_objects OBJECT
   model/model_file.cpp
   model/model_writer.cpp
   model/model.cpp
+  model/uncertainty_bands.cpp
   c_api/c_api.cpp
   c_api/c_api_sampling.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp")

@@ -28,6 +28,7 @@ struct FitOptions {
   std::vector<std::string> checks;
   std::string report_dir;
   bool validate = false;
+  fit::WetLaw wet_law = fit::WetLaw::smooth;
 };
 
 std::string today() {
@@ -51,7 +52,7 @@ void fit(const FitOptions& o) {
     if (!wet) throw results::ResultsError("--check compares wet beds with a fitted cohesion law: the fit is dry");
   }
   const std::string name = std::filesystem::path(o.output).stem().string();
-  const fit::Calibration c = fit::calibrate(o.results, name, o.bootstrap, today(), o.validate);
+  const fit::Calibration c = fit::calibrate(o.results, name, o.bootstrap, today(), o.validate, o.wet_law);
   write_model(c.model, o.output);
   std::fputs(fit::summary_text(c, o.output).c_str(), stdout);
   if (c.validation) std::fputs(fit::validation_text(*c.validation).c_str(), stdout);
@@ -75,6 +76,12 @@ void add_fit_command(CLI::App& app, int& status) {
                   "Results folders of wet beds not fitted on: the report sets them against the fitted law (Fig. 10)");
   cmd->add_flag("--validate", o->validate,
                 "Also refit leaving out each packing and each wet bed, and score the predictions of what was left out");
+  cmd->add_option_function<std::string>(
+         "--wet-law", [o](const std::string& law) { o->wet_law = law == "paper" ? fit::WetLaw::paper : fit::WetLaw::smooth; },
+         "Law fitted to wet beds: smooth (a smooth onset, an angle-dependent threshold and smooth power laws, "
+         "schema splash-model/2) or paper (Eqs. 22-24 with the hinge of Eq. 10); docs/theory.md")
+      ->check(CLI::IsMember({"smooth", "paper"}))
+      ->default_str("smooth");
   cmd->add_option("--report", o->report_dir, "Also write figures (PNG) and a Markdown page of the fit into this folder");
   cmd->callback([o, &status] {
     fit(*o);

@@ -15,6 +15,7 @@ add_library(splash_fit STATIC
   cohesive_fit.cpp
   fitted_model.cpp
   calibration.cpp
+  packing_spread.cpp
   cross_validation.cpp
   summary.cpp)
 # The rise cut's integrals are the runtime's own (src/internal), shared with its moments; a fitted model

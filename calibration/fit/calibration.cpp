@@ -81,14 +81,15 @@ void calibrate_dry(Calibration& c, const RecordsByPacking& by_packing, int boots
   c.dry = std::move(f);
 }
 
-void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int bootstrap) {
-  CohesiveFit f = fit_cohesive(c.records, bootstrap, c.runs.front().run.seed);
-  c.wet_packings = fit_each_packing<CohesiveFit>(by_packing, [](const auto& r) { return fit_cohesive(r, 0); });
+void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int bootstrap, WetLaw law) {
+  CohesiveFit f = fit_cohesive(c.records, bootstrap, c.runs.front().run.seed, law);
+  c.wet_packings = fit_each_packing<CohesiveFit>(by_packing, [law](const auto& r) { return fit_cohesive(r, 0, 1, law); });
   const auto& packings = c.wet_packings.fits;
   add_packing_spread(f, packings,
                      {&CohesiveFit::A, &CohesiveFit::B, &CohesiveFit::A_z, &CohesiveFit::B_z, &CohesiveFit::fr_c0,
                       &CohesiveFit::alpha, &CohesiveFit::co_c0, &CohesiveFit::beta_frc, &CohesiveFit::beta_n0,
                       &CohesiveFit::delta_frc, &CohesiveFit::delta_n0});
+  if (law == WetLaw::smooth) add_packing_spread(f, packings, {&CohesiveFit::onset_width, &CohesiveFit::gamma});
   // N0's own break has a spread only where every fit has one (0 means the law's single break).
   if (f.co_c0_n0.value > 0.0 &&
       std::all_of(packings.begin(), packings.end(), [](const auto& p) { return p.co_c0_n0.value > 0.0; })) {
@@ -102,7 +103,7 @@ void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int boots
 }  // namespace
 
 Calibration calibrate(const std::vector<std::string>& folders, const std::string& name, int bootstrap,
-                      const std::string& date, bool validate) {
+                      const std::string& date, bool validate, WetLaw wet_law) {
   Calibration c;
   RecordsByPacking by_packing;
   for (const auto& folder : folders) {
@@ -115,7 +116,7 @@ Calibration calibrate(const std::vector<std::string>& folders, const std::string
   }
   const bool wet = std::any_of(c.runs.begin(), c.runs.end(), [](const auto& r) { return results::has_wet_beds(r.run); });
   if (wet) {
-    calibrate_wet(c, by_packing, bootstrap);
+    calibrate_wet(c, by_packing, bootstrap, wet_law);
   } else if (folders.size() == 1) {
     calibrate_dry(c, by_packing, bootstrap);
   } else {

@@ -46,9 +46,10 @@ struct Calibration {
 /// refits for the errors. Throws results::ResultsError for folders that cannot be fitted together (not
 /// results folders, empty, several dry ones, stiffnesses or rises that differ) and FitError when a
 /// law cannot be fitted. With `validate`, also cross-validates the laws (cross_validate) and records
-/// the skill in the model, whose refit command then says --validate.
+/// the skill in the model, whose refit command then says --validate. Wet beds are fitted with the law
+/// `wet_law`.
 Calibration calibrate(const std::vector<std::string>& folders, const std::string& name, int bootstrap,
-                      const std::string& date, bool validate = false);
+                      const std::string& date, bool validate = false, WetLaw wet_law = WetLaw::smooth);
 
 }  // namespace fit
 

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <tuple>
 
 namespace fit {
 namespace {
@@ -114,68 +115,157 @@ CombinedLaw law_of(const CombinedLayout& layout, const Eigen::VectorXd& p) {
     if (name == "log_Co_c0_N0") (layout.single_break_is_n0s ? law.cohesion.co_c0 : law.cohesion.co_c0_n0) = std::exp(v);
     if (name == "beta_Frc") law.cohesion.beta_frc = v;
     if (name == "beta_N0") law.cohesion.beta_n0 = v;
+    if (name == "log_beta_Frc") law.cohesion.beta_frc = std::exp(v);
+    if (name == "log_beta_N0") law.cohesion.beta_n0 = std::exp(v);
+    if (name == "log_onset_width") law.ejecta.onset_width = std::exp(v);
+    if (name == "log_gamma") law.ejecta.threshold_angle_exponent = std::exp(v);
     if (name == "delta_Frc") law.cohesion.delta_frc = v;
     if (name == "delta_N0") law.cohesion.delta_n0 = v;
   }
   return law;
 }
 
-/// Eqs. 22-24 with Eq. 11, fitted to every impact, e(theta) from the rebound fit; evaluated with the
-/// runtime library's own functions, so the fitted law is the one the model file will give.
-Result fit_combined(const CombinedLayout& layout, const Impacts& impacts, const splash::ReboundLaw& rebound) {
-  // What depends on the impact alone, once: its mean restitution and its bed (the cohesion factors
-  // depend on the bed and the law only, so each evaluation computes them once per bed).
-  std::vector<double> e(impacts.size());
-  std::vector<std::size_t> bed_of(impacts.size());
-  std::vector<std::pair<double, double>> beds;
-  for (std::size_t i = 0; i < impacts.size(); ++i) {
-    e[i] = splash::restitution_mean(rebound, impacts[i]->theta_deg * pi / 180.0);
-    const std::pair<double, double> bed{impacts[i]->co, impacts[i]->omega};
-    const auto found = std::find(beds.begin(), beds.end(), bed);
-    bed_of[i] = static_cast<std::size_t>(found - beds.begin());
-    if (found == beds.end()) beds.push_back(bed);
-  }
-  std::vector<splash::CohesionFactors> factors(beds.size());
-  return least_squares(layout.parameters, impacts.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
-    const CombinedLaw law = law_of(layout, p);
-    for (std::size_t b = 0; b < beds.size(); ++b) factors[b] = splash::cohesion_factors(law.cohesion, beds[b].first, beds[b].second);
+/// The law's mean count at one impact of restitution e on a bed of factors f, with the runtime
+/// library's own functions. A trial step can push the threshold or the onset beyond what the library
+/// accepts (a large logarithm or exponent): such a law ejects nothing there.
+double combined_mean(const CombinedLaw& law, const splash::CohesionFactors& f, double e, double fr) {
+  const double n0 = splash::ejecta_slope_cohesionless(law.ejecta, e) * f.n0_factor;
+  const double fr_c = law.ejecta.fr_c0 * f.fr_c_factor;
+  const bool hinge = law.ejecta.onset_width == 0.0 && law.ejecta.threshold_angle_exponent == 0.0;
+  if (hinge) return fr > fr_c ? splash::ejecta_mean_linear(n0, fr, fr_c) : 0.0;
+  const splash::EjectaLaw& ej = law.ejecta;
+  if (!(fr_c < 1e12) || !(ej.onset_width < 1e6) || !(ej.threshold_angle_exponent < 1e3)) return 0.0;
+  const double at_angle = splash::threshold_at_restitution(ej, fr_c, e);
+  return at_angle < 1e12 ? splash::ejecta_mean(ej, n0, fr, at_angle) : 0.0;
+}
+
+/// The impacts of the combined fit by point: the law depends on an impact's bed, angle and Fr only, so
+/// it is evaluated once per point, and the cohesion factors once per bed; residuals stay one per impact.
+class CombinedProblem {
+ public:
+  CombinedProblem(const Impacts& impacts, const splash::ReboundLaw& rebound) : impacts_(impacts), point_of_(impacts.size()) {
+    std::map<std::tuple<double, double, double, double>, std::size_t> index;
     for (std::size_t i = 0; i < impacts.size(); ++i) {
-      const splash::CohesionFactors& f = factors[bed_of[i]];
-      const double n0 = splash::ejecta_slope_cohesionless(law.ejecta, e[i]) * f.n0_factor;
-      // A trial step can push the threshold beyond what the library accepts as a Froude number (a large
-      // log Fr_c0 or exponent); at or above the impact's Fr, Eq. 10 gives no ejecta whatever its value.
-      const double fr_c = law.ejecta.fr_c0 * f.fr_c_factor;
-      const double mean = impacts[i]->fr > fr_c ? splash::ejecta_mean_linear(n0, impacts[i]->fr, fr_c) : 0.0;
-      res[static_cast<Eigen::Index>(i)] = static_cast<double>(impacts[i]->outcome.ejecta.size()) - mean;
+      const auto* r = impacts[i];
+      const auto [at, added] = index.try_emplace({r->co, r->omega, r->theta_deg, r->fr}, points_.size());
+      if (added) {
+        const std::pair<double, double> bed{r->co, r->omega};
+        const auto bed_index = static_cast<std::size_t>(std::find(beds_.begin(), beds_.end(), bed) - beds_.begin());
+        if (bed_index == beds_.size()) beds_.push_back(bed);
+        points_.push_back({bed_index, splash::restitution_mean(rebound, r->theta_deg * pi / 180.0), r->fr});
+      }
+      point_of_[i] = at->second;
     }
+  }
+  std::size_t impacts() const { return impacts_.size(); }
+  std::size_t points() const { return points_.size(); }
+  /// The law's mean at every point.
+  void means(const CombinedLaw& law, std::vector<double>& out) const {
+    std::vector<splash::CohesionFactors> factors(beds_.size());
+    for (std::size_t b = 0; b < beds_.size(); ++b) factors[b] = splash::cohesion_factors(law.cohesion, beds_[b].first, beds_[b].second);
+    out.resize(points_.size());
+    for (std::size_t k = 0; k < points_.size(); ++k) out[k] = combined_mean(law, factors[points_[k].bed], points_[k].e, points_[k].fr);
+  }
+  std::size_t point_of(std::size_t impact) const { return point_of_[impact]; }
+  double count(std::size_t impact) const { return static_cast<double>(impacts_[impact]->outcome.ejecta.size()); }
+
+ private:
+  struct Point {
+    std::size_t bed;
+    double e, fr;
+  };
+  const Impacts& impacts_;
+  std::vector<std::pair<double, double>> beds_;
+  std::vector<Point> points_;
+  std::vector<std::size_t> point_of_;
+};
+
+/// Eqs. 22-24 with Eq. 11 (or their smooth form), fitted to every impact, e(theta) from the rebound fit;
+/// evaluated with the runtime library's own functions, so the fitted law is the one the model file
+/// will give.
+Result fit_combined(const CombinedLayout& layout, const Impacts& impacts, const splash::ReboundLaw& rebound) {
+  const CombinedProblem problem(impacts, rebound);
+  std::vector<double> mean;
+  return least_squares(layout.parameters, impacts.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
+    problem.means(law_of(layout, p), mean);
+    for (std::size_t i = 0; i < problem.impacts(); ++i) res[static_cast<Eigen::Index>(i)] = problem.count(i) - mean[problem.point_of(i)];
   });
+}
+
+/// The covariance of the combined law's parameters at `best` by the sandwich (Huber-White) estimator:
+/// (J^T J)^-1 (sum_i r_i^2 g_i g_i^T) (J^T J)^-1 over impacts. The least-squares covariance assumes
+/// one residual variance for all; a count's grows with its mean, and this estimate does not assume it.
+Eigen::MatrixXd sandwich_covariance(const CombinedLayout& layout, const Impacts& impacts, const splash::ReboundLaw& rebound,
+                                    const Eigen::VectorXd& best) {
+  const CombinedProblem problem(impacts, rebound);
+  const auto p = best.size();
+  std::vector<double> at, up, down;
+  problem.means(law_of(layout, best), at);
+  Eigen::MatrixXd g(static_cast<Eigen::Index>(problem.points()), p);
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const double h = 1e-6 * std::max(1.0, std::fabs(best[j]));
+    Eigen::VectorXd moved = best;
+    moved[j] = best[j] + h;
+    problem.means(law_of(layout, moved), up);
+    moved[j] = best[j] - h;
+    problem.means(law_of(layout, moved), down);
+    for (std::size_t k = 0; k < problem.points(); ++k) g(static_cast<Eigen::Index>(k), j) = (up[k] - down[k]) / (2.0 * h);
+  }
+  Eigen::MatrixXd bread = Eigen::MatrixXd::Zero(p, p), meat = Eigen::MatrixXd::Zero(p, p);
+  for (std::size_t i = 0; i < problem.impacts(); ++i) {
+    const Eigen::RowVectorXd gi = g.row(static_cast<Eigen::Index>(problem.point_of(i)));
+    const double r = problem.count(i) - at[problem.point_of(i)];
+    bread += gi.transpose() * gi;
+    meat += (r * r) * (gi.transpose() * gi);
+  }
+  const Eigen::MatrixXd inverse = bread.completeOrthogonalDecomposition().pseudoInverse();
+  return inverse * meat * inverse;
 }
 
 /// The combined law's least squares has several minima on these data (the threshold's and N0's breaks
 /// trade against each other): started from the series' values alone, the fit landed in one or another
 /// as the bootstrap changed the series' weights. It starts from those values, the paper's, and a grid
 /// of thresholds and breaks around each, and keeps the lowest sum of squares.
+/// A parameter's start from the paper's law (Eqs. 18-19, 28-30), and for the smooth law's own terms an
+/// onset half the threshold wide and the energy argument's gamma = 1/2.
+double paper_start(const std::string& name) {
+  const splash::CohesionLaw& c = paper_cohesion;
+  if (name == "log_Fr_c0") return std::log(12.0);
+  if (name == "log_alpha") return std::log(0.6);
+  if (name == "log_Co_c0" || name == "log_Co_c0_N0") return std::log(c.co_c0);
+  if (name == "beta_Frc") return c.beta_frc;
+  if (name == "beta_N0") return c.beta_n0;
+  if (name == "log_beta_Frc") return std::log(c.beta_frc);
+  if (name == "log_beta_N0") return std::log(c.beta_n0);
+  if (name == "delta_Frc") return c.delta_frc;
+  if (name == "delta_N0") return c.delta_n0;
+  if (name == "log_onset_width" || name == "log_gamma") return std::log(0.5);
+  throw FitError("no start for parameter " + name);
+}
+
 Result fit_combined_best(const CombinedLayout& layout, const Impacts& impacts, const splash::ReboundLaw& rebound) {
   std::vector<double> from_series, from_paper;
-  const splash::CohesionLaw& c = paper_cohesion;
   for (const auto& p : layout.parameters) {
     from_series.push_back(p.initial);
-    from_paper.push_back(p.name == "log_Fr_c0" ? std::log(12.0) : p.name == "log_alpha" ? std::log(0.6)
-                         : p.name == "log_Co_c0" || p.name == "log_Co_c0_N0" ? std::log(c.co_c0)
-                         : p.name == "beta_Frc" ? c.beta_frc
-                         : p.name == "beta_N0" ? c.beta_n0 : p.name == "delta_Frc" ? c.delta_frc : c.delta_n0);
+    from_paper.push_back(paper_start(p.name));
   }
+  // The smooth law's threshold break lies far above N0's on these beds (its threshold rises slowly):
+  // its grid spans both apart; the clipped law's starts them together.
+  const bool smooth = layout.fixed.form == splash::CohesionForm::smooth_power_laws;
+  const std::vector<std::pair<double, double>> breaks =
+      smooth ? std::vector<std::pair<double, double>>{{30.0, 3.0}, {300.0, 10.0}, {3000.0, 30.0}}
+             : std::vector<std::pair<double, double>>{{1.0, 1.0}, {3.0, 3.0}, {10.0, 10.0}};
   std::vector<std::vector<double>> starts;
   for (const auto& base : {from_series, from_paper}) {
     starts.push_back(base);
     for (double fr_c0 : {10.0, 15.0, 20.0, 30.0}) {
-      for (double co_c0 : {1.0, 3.0, 10.0}) {
+      for (const auto& [co_c0, co_c0_n0] : breaks) {
         std::vector<double> start = base;
         for (std::size_t i = 0; i < start.size(); ++i) {
-          if (layout.parameters[i].name == "log_Fr_c0") start[i] = std::log(fr_c0);
-          if (layout.parameters[i].name == "log_Co_c0" || layout.parameters[i].name == "log_Co_c0_N0") {
-            start[i] = std::log(co_c0);
-          }
+          const std::string& name = layout.parameters[i].name;
+          if (name == "log_Fr_c0") start[i] = std::log(fr_c0);
+          if (name == "log_Co_c0") start[i] = std::log(co_c0);
+          if (name == "log_Co_c0_N0") start[i] = std::log(co_c0_n0);
         }
         starts.push_back(start);
       }
@@ -197,12 +287,28 @@ Result fit_combined_best(const CombinedLayout& layout, const Impacts& impacts, c
   return *best;
 }
 
+/// The band coordinate (band_coordinates.hpp) of a parameter of the combined fit.
+std::string coordinate_of(const std::string& parameter, bool single_break_is_n0s) {
+  const bool logarithm = parameter.rfind("log_", 0) == 0;
+  const std::string name = logarithm ? parameter.substr(4) : parameter;
+  const std::string key = name == "Fr_c0" || name == "alpha" ? "ejecta." + name
+                          : name == "onset_width"           ? "ejecta.onset_width"
+                          : name == "gamma"                 ? "ejecta.threshold_angle_exponent"
+                          : name == "Co_c0_N0" && single_break_is_n0s ? "cohesion.Co_c0"
+                                                                      : "cohesion." + name;
+  return (logarithm ? "ln " : "") + key;
+}
+
 }  // namespace
 
-CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int bootstrap, std::uint64_t seed) {
+const char* wet_law_name(WetLaw law) { return law == WetLaw::paper ? "paper" : "smooth"; }
+
+CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int bootstrap, std::uint64_t seed, WetLaw wet_law) {
   const Impacts all = all_of(records);
   if (all.empty()) throw FitError("no impacts to fit");
   CohesiveFit out;
+  out.law = wet_law;
+  const bool smooth = wet_law == WetLaw::smooth;
   out.impacts = all.size();
   const Impacts rebounds = rebounds_of(all);
   out.rebounds = rebounds.size();
@@ -238,12 +344,18 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
     if (s.variable == "Omega" && s.fr_c && s.n0 && (!omega_series || s.lines.size() > omega_series->lines.size())) omega_series = &s;
   }
   CombinedLayout layout;
+  if (smooth) layout.fixed.form = splash::CohesionForm::smooth_power_laws;
   layout.parameters = {{"log_Fr_c0", std::log(co_series ? co_series->fr_c->plateau.value : 12.0)}, {"log_alpha", std::log(0.6)}};
+  // The smooth law's onset width, gamma and Co exponents are fitted as logarithms: they must be > 0
+  // (its cohesion factors tend to the cohesionless law as Co -> 0 only then), so none needs a bound.
+  if (smooth) layout.parameters.insert(layout.parameters.end(), {{"log_onset_width", std::log(0.5)}, {"log_gamma", std::log(0.5)}});
   if (co_series) {
     layout.parameters.push_back({"log_Co_c0", std::log(co_series->fr_c->x_c.value)});
     layout.parameters.push_back({"log_Co_c0_N0", std::log(co_series->n0->x_c.value)});
-    layout.parameters.push_back({"beta_Frc", co_series->fr_c->exponent.value});
-    layout.parameters.push_back({"beta_N0", -co_series->n0->exponent.value});
+    // The smooth law's as logarithms, started where the series are > 0.
+    const double beta_frc = co_series->fr_c->exponent.value, beta_n0 = -co_series->n0->exponent.value;
+    layout.parameters.push_back(smooth ? Parameter{"log_beta_Frc", std::log(std::max(beta_frc, 0.05))} : Parameter{"beta_Frc", beta_frc});
+    layout.parameters.push_back(smooth ? Parameter{"log_beta_N0", std::log(std::max(beta_n0, 0.05))} : Parameter{"beta_N0", beta_n0});
   }
   if (omega_series) {
     layout.parameters.push_back({"delta_Frc", omega_series->fr_c->exponent.value});
@@ -310,6 +422,18 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
     const Result r = fit_combined(layout, s, rebound);
     return std::vector<double>(r.value.data(), r.value.data() + r.value.size());
   });
+  // The covariance a model's mean band propagates: the rebound's, then the combined law's.
+  out.coordinates = {"rebound.A", "rebound.B", "rebound.A_z", "rebound.B_z"};
+  for (const auto& parameter : layout.parameters) out.coordinates.push_back(coordinate_of(parameter.name, layout.single_break_is_n0s));
+  const auto n = static_cast<Eigen::Index>(out.coordinates.size());
+  out.covariance = Eigen::MatrixXd::Zero(n, n);
+  out.covariance.block(0, 0, 2, 2) = r8.covariance;
+  out.covariance.block(2, 2, 2, 2) = r9.covariance;
+  out.covariance.block(4, 4, n - 4, n - 4) = sandwich_covariance(layout, all, rebound, combined.value);
+  std::set<std::uint64_t> packings;
+  for (const auto& r : records) packings.insert(r.packing);
+  out.packings = packings.size();
+  out.spread = packing_spread(records);
   out.co_fitted = co_series != nullptr;
   out.omega_fitted = omega_series != nullptr;
   out.omega0 = paper_cohesion.omega0;
@@ -319,6 +443,8 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
   out.alpha = {law.ejecta.alpha, 0.0, 0.0};
   out.co_c0 = {law.cohesion.co_c0, 0.0, 0.0};
   out.co_c0_n0 = {law.cohesion.co_c0_n0, 0.0, 0.0};
+  out.onset_width = {law.ejecta.onset_width, 0.0, 0.0};
+  out.gamma = {law.ejecta.threshold_angle_exponent, 0.0, 0.0};
   out.beta_frc = {law.cohesion.beta_frc, 0.0, 0.0};
   out.beta_n0 = {law.cohesion.beta_n0, 0.0, 0.0};
   out.delta_frc = {law.cohesion.delta_frc, 0.0, 0.0};
@@ -329,7 +455,9 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
     const double se = combined.standard_error[k], boot = i < combined_sd.size() ? combined_sd[i] : 0.0;
     Estimate* e = name == "log_Fr_c0" ? &out.fr_c0 : name == "log_alpha" ? &out.alpha : name == "log_Co_c0" ? &out.co_c0
                 : name == "log_Co_c0_N0" ? (layout.single_break_is_n0s ? &out.co_c0 : &out.co_c0_n0)
-                : name == "beta_Frc" ? &out.beta_frc : name == "beta_N0" ? &out.beta_n0
+                : name == "beta_Frc" || name == "log_beta_Frc" ? &out.beta_frc
+                : name == "beta_N0" || name == "log_beta_N0" ? &out.beta_n0
+                : name == "log_onset_width" ? &out.onset_width : name == "log_gamma" ? &out.gamma
                 : name == "delta_Frc" ? &out.delta_frc : &out.delta_n0;
     const double scale = name.rfind("log_", 0) == 0 ? e->value : 1.0;
     e->se_fit = scale * se;

@@ -7,8 +7,11 @@
 #define FIT_COHESIVE_FIT_HPP
 
 #include "broken_power_law.hpp"
+#include "packing_spread.hpp"
 #include "results/records.hpp"
 #include "estimate.hpp"
+
+#include <Eigen/Dense>
 
 #include <cstdint>
 #include <optional>
@@ -17,6 +20,13 @@
 #include <vector>
 
 namespace fit {
+
+/// The law fitted to wet beds (docs/theory.md): the paper's (Eqs. 22-24, clipped, with the hinge of
+/// Eq. 10) or the smooth form of schema splash-model/2 (a smooth onset, a threshold on the energy the
+/// bed takes, smooth power laws), which predicts beds left out of the fit far better
+/// (docs/reproduction/sec4/ejecta-law-candidates.md).
+enum class WetLaw { paper, smooth };
+const char* wet_law_name(WetLaw law);  ///< "paper", "smooth"
 
 /// Eq. 10 on one bed at the reference angle.
 struct BedLine {
@@ -36,6 +46,7 @@ struct SeriesFit {
 };
 
 struct CohesiveFit {
+  WetLaw law = WetLaw::smooth;
   double theta_ref = 10.0;  ///< the angle of the per-bed lines: the smallest angle of the campaigns
   std::vector<BedLine> lines;
   std::vector<SeriesFit> series;
@@ -43,6 +54,7 @@ struct CohesiveFit {
   /// Eqs. 22-24 (with N0^(0) = alpha (1 - e^2), Eq. 11) over every impact; Omega0 fixed.
   Estimate fr_c0, alpha, co_c0, beta_frc, beta_n0, delta_frc, delta_n0;
   Estimate co_c0_n0;  ///< N0's own break (CohesionLaw::co_c0_n0); 0 where the law has one break
+  Estimate onset_width, gamma;  ///< the smooth law's onset and threshold angle exponent (EjectaLaw); 0 for the paper's
   double omega0 = 0.01;
   bool co_fitted = false;     ///< beds at several Co: beta and Co_c0 fitted (else kept at the paper's)
   bool omega_fitted = false;  ///< beds at several Omega > 0: the deltas fitted (else kept at the paper's)
@@ -56,11 +68,20 @@ struct CohesiveFit {
   double co_floor = 0.0;
   std::size_t impacts = 0, rebounds = 0;
   int bootstrap_samples = 0;
+  /// The covariance of the fitted parameters in the fit's own coordinates (src/internal/
+  /// band_coordinates.hpp: "rebound.A", "ln ejecta.Fr_c0", ...): the rebound's from its least squares,
+  /// the combined law's by the sandwich estimator over impacts, the two uncorrelated. A model's mean
+  /// band propagates it (Model::uncertainty_bands).
+  std::vector<std::string> coordinates;
+  Eigen::MatrixXd covariance;
+  std::size_t packings = 1;  ///< of the impacts
+  PackingSpread spread;      ///< over them, the bed band's part beyond the mean band
 };
 
-/// Fits the Section IV laws. `bootstrap` refits resample the impacts within each (Co, Omega, theta, Fr)
-/// point; throws FitError without enough data.
-CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& impacts, int bootstrap = 200, std::uint64_t seed = 1);
+/// Fits the Section IV laws, the combined one in the form `law`. `bootstrap` refits resample the impacts
+/// within each (Co, Omega, theta, Fr) point; throws FitError without enough data.
+CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& impacts, int bootstrap = 200, std::uint64_t seed = 1,
+                         WetLaw law = WetLaw::smooth);
 
 }  // namespace fit
 

@@ -3,6 +3,7 @@
 #include "calibration.hpp"
 
 #include "least_squares.hpp"  // FitError
+#include "point_means.hpp"
 
 #include <splash/model.hpp>
 #include <splash/units.hpp>
@@ -19,46 +20,6 @@
 namespace fit {
 namespace {
 
-/// A point: its packing (0: pooled over packings), bed and impact.
-using Key = std::tuple<std::uint64_t, double, double, double, double>;
-
-/// Sums for a mean and its standard error.
-struct Sums {
-  std::size_t n = 0;
-  double sum = 0.0, squares = 0.0;
-  void add(double x) {
-    ++n;
-    sum += x;
-    squares += x * x;
-  }
-  double mean() const { return n > 0 ? sum / static_cast<double>(n) : std::nan(""); }
-  /// sd / sqrt(n), NaN for fewer than two values.
-  double se() const {
-    if (n < 2) return std::nan("");
-    const double m = mean(), var = std::max(0.0, (squares - static_cast<double>(n) * m * m) / static_cast<double>(n - 1));
-    return std::sqrt(var / static_cast<double>(n));
-  }
-};
-
-struct PointSums {
-  Sums n_ej, e, ez;
-  std::set<std::uint64_t> packings;
-};
-
-std::map<Key, PointSums> points_of(const std::vector<const results::ImpactRecord*>& records, bool pooled) {
-  std::map<Key, PointSums> out;
-  for (const auto* r : records) {
-    PointSums& p = out[{pooled ? 0 : r->packing, r->co, r->omega, r->theta_deg, r->fr}];
-    p.packings.insert(r->packing);
-    p.n_ej.add(static_cast<double>(r->outcome.ejecta.size()));
-    if (r->outcome.rebound) {
-      p.e.add(r->outcome.e);
-      p.ez.add(r->outcome.e_z);
-    }
-  }
-  return out;
-}
-
 /// The error of a count's point mean: its standard error, or, where its impacts all gave the same
 /// number (every N_ej zero below the threshold) or there is one impact, the Poisson error of the
 /// predicted mean.
@@ -66,24 +27,44 @@ double count_error(double se, double predicted, std::size_t impacts) {
   return se > 0.0 ? se : std::sqrt(predicted / static_cast<double>(impacts));
 }
 
-/// (observed - predicted) over the point mean's error `se` and the packings' spread `sd` of one
-/// packing's mean, shrunk by the `packings` behind the mean: 0 where there is no error and the two
-/// agree, NaN where there is none and they do not (or `se` is NaN: fewer than two values).
-double z_of(double observed, double se, double predicted, double sd = 0.0, std::size_t packings = 1) {
-  const double error = std::sqrt(se * se + sd * sd / static_cast<double>(packings));
+/// (observed - predicted) over the point mean's error `se` and the prediction's `band_variance`: 0 where
+/// there is no error and the two agree, NaN where there is none and they do not (or `se` is NaN: fewer
+/// than two values).
+double z_of(double observed, double se, double predicted, double band_variance = 0.0) {
+  const double error = std::sqrt(se * se + band_variance);
   if (error > 0.0) return (observed - predicted) / error;
   return observed == predicted ? 0.0 : std::nan("");
+}
+
+/// The variance a point mean may lie from the prediction: one packing's, the bed band; a mean pooled
+/// over the calibration's packings (a left-out bed's), the mean band, which holds their realisation
+/// already (the spread over the root of the packings the law rests on).
+double band_variance(double mean_sd, double bed_sd, std::size_t packings) {
+  return packings > 1 ? mean_sd * mean_sd : bed_sd * bed_sd;
+}
+
+/// The bands of `law` at a point, or for a model that states none (a dry calibration) the training
+/// packings' spread alone, as a bed band over a mean band of zero.
+splash::UncertaintyBands bands_at(const splash::Model& law, const PackingSpread& spread, double fr, double theta, double co,
+                                  double omega) {
+  if (law.has_uncertainty_bands()) return law.uncertainty_bands(fr, theta, co, omega);
+  splash::UncertaintyBands b;
+  b.n_ej = law.ejecta(fr, theta, co, omega).n_ej;
+  b.n_ej_bed_sd = std::sqrt(spread.n_ej_variance(b.n_ej));
+  b.e_bed_sd = spread.e;
+  b.e_z_bed_sd = spread.ez;
+  return b;
 }
 
 /// The law refitted on `training` (no bootstrap), as the runtime evaluates it.
 splash::Model refit(const Calibration& c, const std::vector<results::ImpactRecord>& training) {
   const splash::detail::ModelContents m = c.dry ? dry_model("fold", fit_dry(training, 0), nullptr, c.runs.front(), "")
-                                                : moist_model("fold", fit_cohesive(training, 0), nullptr, c.runs, "");
+                                                : moist_model("fold", fit_cohesive(training, 0, 1, c.wet->law), nullptr, c.runs, "");
   return splash::Model::from_toml(splash::detail::write_model_toml(m), "fold")
       .with_range_policy(splash::RangePolicy::extrapolate);
 }
 
-void predict(const std::string& fold, const std::map<Key, PointSums>& points, const splash::Model& law,
+void predict(const std::string& fold, const std::map<PointKey, PointSums>& points, const splash::Model& law,
              const splash::Model& paper, const PackingSpread& spread, std::vector<PointCheck>& out) {
   for (const auto& [key, sums] : points) {
     PointCheck p;
@@ -99,19 +80,21 @@ void predict(const std::string& fold, const std::map<Key, PointSums>& points, co
     p.n_ej_se = sums.n_ej.se();
     p.n_ej_predicted = ej.n_ej;
     p.packings = sums.packings.size();
+    const splash::UncertaintyBands b = bands_at(law, spread, p.fr, theta, p.co, p.omega);
+    p.n_ej_band_sd = std::sqrt(band_variance(b.n_ej_mean_sd, b.n_ej_bed_sd, p.packings));
     const double n_ej_error = count_error(p.n_ej_se, p.n_ej_predicted, p.impacts);
     p.n_ej_z = z_of(p.n_ej, n_ej_error, p.n_ej_predicted);
-    p.n_ej_band_z = z_of(p.n_ej, n_ej_error, p.n_ej_predicted, spread.n_ej_relative * p.n_ej_predicted, p.packings);
+    p.n_ej_band_z = z_of(p.n_ej, n_ej_error, p.n_ej_predicted, p.n_ej_band_sd * p.n_ej_band_sd);
     p.e = sums.e.mean();
     p.e_se = sums.e.se();
     p.e_predicted = rb.e;
     p.e_z = z_of(p.e, p.e_se, p.e_predicted);
-    p.e_band_z = z_of(p.e, p.e_se, p.e_predicted, spread.e, p.packings);
+    p.e_band_z = z_of(p.e, p.e_se, p.e_predicted, band_variance(b.e_mean_sd, b.e_bed_sd, p.packings));
     p.ez = sums.ez.mean();
     p.ez_se = sums.ez.se();
     p.ez_predicted = rb.e_z;
     p.ez_z = z_of(p.ez, p.ez_se, p.ez_predicted);
-    p.ez_band_z = z_of(p.ez, p.ez_se, p.ez_predicted, spread.ez, p.packings);
+    p.ez_band_z = z_of(p.ez, p.ez_se, p.ez_predicted, band_variance(b.e_z_mean_sd, b.e_z_bed_sd, p.packings));
     p.n_ej_paper = paper.bed(p.co, p.omega).ejecta(p.fr, theta).n_ej;
     p.n_ej_paper_z = z_of(p.n_ej, count_error(p.n_ej_se, p.n_ej_paper, p.impacts), p.n_ej_paper);
     out.push_back(p);
@@ -125,52 +108,6 @@ std::string number(double x) {
 }
 
 }  // namespace
-
-PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records) {
-  std::vector<const results::ImpactRecord*> all;
-  for (const auto& r : records) all.push_back(&r);
-  // Each point's packings' means, by (Co, Omega, theta, Fr).
-  std::map<std::tuple<double, double, double, double>, std::vector<const PointSums*>> by_point;
-  const std::map<Key, PointSums> points = points_of(all, false);
-  for (const auto& [key, sums] : points) {
-    by_point[{std::get<1>(key), std::get<2>(key), std::get<3>(key), std::get<4>(key)}].push_back(&sums);
-  }
-  // Between-packing variance less the within, summed over the points two packings or more share.
-  double n_between = 0.0, n_scale = 0.0, e_between = 0.0, ez_between = 0.0;
-  std::size_t e_points = 0;
-  PackingSpread out;
-  for (const auto& [point, packings] : by_point) {
-    if (packings.size() < 2) continue;
-    // The variance of the packings' means less their mean variance, and the mean of the means.
-    auto between = [&](Sums PointSums::*q) {
-      Sums means;
-      double within = 0.0;
-      for (const PointSums* p : packings) {
-        means.add((p->*q).mean());
-        const double se = (p->*q).se();
-        within += std::isfinite(se) ? se * se : 0.0;
-      }
-      const double k = static_cast<double>(packings.size());
-      return std::pair{means.se() * means.se() * k - within / k, means.mean()};
-    };
-    const auto [n_variance, n_mean] = between(&PointSums::n_ej);
-    n_between += n_variance;
-    n_scale += n_mean * n_mean;
-    ++out.points;
-    const bool rebounds = std::all_of(packings.begin(), packings.end(), [](const PointSums* p) { return p->e.n >= 2; });
-    if (rebounds) {
-      e_between += between(&PointSums::e).first;
-      ez_between += between(&PointSums::ez).first;
-      ++e_points;
-    }
-  }
-  if (n_scale > 0.0) out.n_ej_relative = std::sqrt(std::max(0.0, n_between / n_scale));
-  if (e_points > 0) {
-    out.e = std::sqrt(std::max(0.0, e_between / static_cast<double>(e_points)));
-    out.ez = std::sqrt(std::max(0.0, ez_between / static_cast<double>(e_points)));
-  }
-  return out;
-}
 
 const char* regime_name(Regime r) {
   switch (r) {
@@ -247,6 +184,7 @@ void record_skill(splash::detail::ModelContents& model, const CrossValidation& v
     model.provenance.push_back({"fit.validation." + path, std::strtod(buf, nullptr)});
   };
   number("spread.n_ej_relative", v.spread.n_ej_relative);
+  number("spread.n_ej_poisson", v.spread.n_ej_poisson);
   number("spread.e", v.spread.e);
   number("spread.e_z", v.spread.ez);
   const std::pair<const char*, const std::vector<PointCheck>*> folds[] = {{"leave_packing_out", &v.leave_packing_out},

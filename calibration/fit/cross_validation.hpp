@@ -4,12 +4,13 @@
 // means, pooled over its packings, against the law fitted on the other beds). Per point, z = (DEM
 // mean - prediction) / the DEM mean's standard error (for a count whose impacts all gave the same
 // number, the Poisson error of the prediction): the prediction as if it had no uncertainty of its own
-// and the packings no spread, which is what a model file states today. The paper's law is scored on
-// the same points beside it. A second z adds the packings' spread (PackingSpread) to the error: the
-// band a model would need to state for a prediction of "a bed".
+// and the packings no spread. The paper's law is scored on the same points beside it. The band z
+// sets the point against the band the fold's model states (Model::uncertainty_bands): what a user of
+// the model would take its prediction's uncertainty to be.
 #ifndef FIT_CROSS_VALIDATION_HPP
 #define FIT_CROSS_VALIDATION_HPP
 
+#include "packing_spread.hpp"
 #include "results/records.hpp"
 
 #include "model_contents.hpp"  // src/internal
@@ -39,21 +40,13 @@ struct PointCheck {
   double e = 0.0, e_se = 0.0, e_predicted = 0.0, e_z = 0.0;
   double ez = 0.0, ez_se = 0.0, ez_predicted = 0.0, ez_z = 0.0;
   double n_ej_paper = 0.0, n_ej_paper_z = 0.0;  ///< the paper's law (ralaiarisoa2022) on the same point
-  /// z with the packings' spread added to the DEM mean's error (PackingSpread of the fold's training
-  /// packings, over the sqrt of the packings a pooled point has).
+  /// z against the fold's model's bands (Model::uncertainty_bands): its mean band, and the packings'
+  /// spread over the packings behind the point's mean; for a model without bands, the fold's training
+  /// packings' spread alone. n_ej_band_sd: that band's sd for N_ej.
   double n_ej_band_z = 0.0, e_band_z = 0.0, ez_band_z = 0.0;
+  double n_ej_band_sd = 0.0;
   std::size_t packings = 1;  ///< packings behind the point's mean
 };
-
-/// How far one packing's point mean strays from the mean over packings, beyond its own standard
-/// error: sd = relative N_ej for the count, a constant for e and e_z, by the method of moments over the
-/// points that two packings or more share (the between-packing variance less the within).
-struct PackingSpread {
-  double n_ej_relative = 0.0;
-  double e = 0.0, ez = 0.0;
-  std::size_t points = 0;  ///< points it was estimated from
-};
-PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records);
 
 /// The z of one quantity over a set of points.
 struct Skill {
@@ -76,7 +69,7 @@ CrossValidation cross_validate(const Calibration& c);
 
 /// Records the cross-validated skill in the model's provenance ([source.fit.validation],
 /// docs/model-format.md): the packings' spread, and for each kind of fold and each of N_ej, e and e_z
-/// the share of points with Fr >= 20 within 1 and 2 of the spread band, and the worst.
+/// the share of points with Fr >= 20 within 1 and 2 of the model's band, and the worst.
 void record_skill(splash::detail::ModelContents& model, const CrossValidation& v);
 
 }  // namespace fit

@@ -25,6 +25,13 @@ double rounded(double x) {
   return std::strtod(buf, nullptr);
 }
 
+/// Ten for a covariance: six could round a correlation near 1 beyond it, which the model file refuses.
+double rounded_covariance(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return std::strtod(buf, nullptr);
+}
+
 splash::LinearPredictor rounded(splash::LinearPredictor p) {
   return {rounded(p.c0), rounded(p.c_ln_fr), rounded(p.c_sin), rounded(p.c_cohesion)};
 }
@@ -79,10 +86,12 @@ void add_provenance(Contents& c, const std::string& name, const Laws& f, const s
   c.count("impacts", f.impacts);
   c.count("rebounds", f.rebounds);
   c.provenance("bootstrap_samples", static_cast<std::int64_t>(f.bootstrap_samples));
-  // The command that rewrites this file: with --validate when it holds the validation's skill.
+  // The command that rewrites this file: with --validate when it holds the validation's skill, and the
+  // wet law when it is not the default.
+  const bool paper_law = f.cohesion && f.cohesion->law == WetLaw::paper;
   c.provenance("refit", "splash-calibrate fit " + join(runs, [](const auto& r) { return r.folder; }, " ") +
                             " --bootstrap " + std::to_string(f.bootstrap_samples) + (f.validation ? " --validate" : "") +
-                            " -o models/" + name + ".toml");
+                            (paper_law ? " --wet-law paper" : "") + " -o models/" + name + ".toml");
   double kn_lo = HUGE_VAL, kn_hi = -HUGE_VAL;
   std::set<std::int64_t> seeds;
   for (const auto& r : runs) {
@@ -120,7 +129,26 @@ void add_cohesion(ModelContents& m, Contents& c, const CohesiveFit& f) {
   law.beta_n0 = rounded(f.beta_n0.value);
   law.delta_frc = rounded(f.delta_frc.value);
   law.delta_n0 = rounded(f.delta_n0.value);
+  if (f.law == WetLaw::smooth) {
+    law.form = splash::CohesionForm::smooth_power_laws;
+    m.ejecta.onset_width = rounded(f.onset_width.value);
+    m.ejecta.threshold_angle_exponent = rounded(f.gamma.value);
+    c.error("ejecta.onset_width", f.onset_width.uncertainty());
+    c.error("ejecta.threshold_angle_exponent", f.gamma.uncertainty());
+  }
   m.cohesion = law;
+  // The two bands (Model::uncertainty_bands): the parameters' covariance and the packings' spread.
+  splash::detail::UncertaintyBand band;
+  band.packings = static_cast<std::int64_t>(f.packings);
+  band.coordinates = f.coordinates;
+  for (Eigen::Index i = 0; i < f.covariance.rows(); ++i) {
+    for (Eigen::Index j = 0; j < f.covariance.cols(); ++j) band.covariance.push_back(rounded_covariance(0.5 * (f.covariance(i, j) + f.covariance(j, i))));
+  }
+  band.n_ej_spread_relative = rounded(f.spread.n_ej_relative);
+  band.n_ej_spread_poisson = rounded(f.spread.n_ej_poisson);
+  band.e_spread = rounded(f.spread.e);
+  band.e_z_spread = rounded(f.spread.ez);
+  m.band = std::move(band);
   std::vector<std::string> paper;
   if (!f.co_fitted) paper.insert(paper.end(), {"Co_c0", "beta_Frc", "beta_N0"});
   if (!f.omega_fitted) paper.insert(paper.end(), {"delta_Frc", "delta_N0"});
@@ -253,7 +281,9 @@ ModelContents dry_model(const std::string& name, const DryFit& f, const EventFit
 ModelContents moist_model(const std::string& name, const CohesiveFit& f, const EventFit* events,
                           const std::vector<FittedRun>& runs, const std::string& date, const CrossValidation* validation) {
   Laws laws{f.A, f.B, f.A_z, f.B_z, f.fr_c0, f.alpha, &f, events, validation, f.impacts, f.rebounds, f.bootstrap_samples,
-            "This project's 2D DEM, wet beds: Eqs. 8-11 and the combined cohesion law of Eqs. 22-24 fitted to " +
+            std::string("This project's 2D DEM, wet beds: Eqs. 8-11 and ") +
+                (f.law == WetLaw::smooth ? "the smooth form of the combined cohesion law (docs/theory.md, schema 2)"
+                                         : "the combined cohesion law of Eqs. 22-24") + " fitted to " +
                 std::to_string(f.impacts) + " impacts (" + std::to_string(f.rebounds) + " rebounds) of campaigns " +
                 join(runs, [](const auto& r) { return r.run.campaign; })};
   return model(name, laws, runs, date);

@@ -275,9 +275,9 @@ constexpr Scored scored[] = {{"N_ej", &PointCheck::n_ej_z},
                              {"e", &PointCheck::e_z},
                              {"e_z", &PointCheck::ez_z},
                              {"N_ej, the paper's law", &PointCheck::n_ej_paper_z},
-                             {"N_ej, spread band", &PointCheck::n_ej_band_z},
-                             {"e, spread band", &PointCheck::e_band_z},
-                             {"e_z, spread band", &PointCheck::ez_band_z}};
+                             {"N_ej, model's band", &PointCheck::n_ej_band_z},
+                             {"e, model's band", &PointCheck::e_band_z},
+                             {"e_z, model's band", &PointCheck::ez_band_z}};
 
 bool below(const PointCheck& p) { return p.regime == Regime::below; }
 bool near(const PointCheck& p) { return p.regime == Regime::near; }
@@ -334,7 +334,7 @@ Json points_json(const std::vector<PointCheck>& points) {
                    {"n_ej", p.n_ej},           {"n_ej_se", p.n_ej_se},        {"n_ej_predicted", p.n_ej_predicted},
                    {"n_ej_paper", p.n_ej_paper}, {"e", p.e},                  {"e_se", p.e_se},
                    {"e_predicted", p.e_predicted}, {"e_z", p.ez},             {"e_z_se", p.ez_se},
-                   {"e_z_predicted", p.ez_predicted}});
+                   {"e_z_predicted", p.ez_predicted}, {"n_ej_band_sd", p.n_ej_band_sd}});
   }
   return out;
 }
@@ -344,8 +344,9 @@ Json points_json(const std::vector<PointCheck>& points) {
 std::string validation_text(const CrossValidation& v) {
   Text t;
   t.add("cross-validation: z = (DEM point mean - the law refitted without it) / the DEM mean's standard error\n");
-  t.add("  the packings' spread of a point mean (all packings, %zu points): N_ej %.1f %%, e %.3f, e_z %.3f; a spread band adds it\n",
-        v.spread.points, 100.0 * v.spread.n_ej_relative, v.spread.e, v.spread.ez);
+  t.add("  the packings' spread of one packing's point mean (all packings, %zu points): N_ej variance %.3g N_ej + (%.3g N_ej)^2,\n"
+        "  e %.3f, e_z %.3f; the model's band adds its mean band (a pooled point) or its bed band (one packing's)\n",
+        v.spread.points, v.spread.n_ej_poisson, v.spread.n_ej_relative, v.spread.e, v.spread.ez);
   skill_rows(t, "leave one packing out", v.leave_packing_out);
   skill_rows(t, "leave one bed out (its packings pooled)", v.leave_bed_out);
   if (v.leave_packing_out.empty() && v.leave_bed_out.empty()) t.add("  no folds: it needs three packings or three wet beds\n");
@@ -355,8 +356,8 @@ std::string validation_text(const CrossValidation& v) {
 
 nlohmann::ordered_json validation_json(const CrossValidation& v) {
   return {{"z", "(DEM point mean - prediction) / the DEM mean's standard error"},
-          {"spread", {{"points", v.spread.points}, {"n_ej_relative", v.spread.n_ej_relative}, {"e", v.spread.e},
-                      {"e_z", v.spread.ez}}},
+          {"spread", {{"points", v.spread.points}, {"n_ej_poisson", v.spread.n_ej_poisson}, {"n_ej_relative", v.spread.n_ej_relative},
+                      {"e", v.spread.e}, {"e_z", v.spread.ez}}},
           {"leave_packing_out", {{"skill", skill_json(v.leave_packing_out)}, {"points", points_json(v.leave_packing_out)}}},
           {"leave_bed_out", {{"skill", skill_json(v.leave_bed_out)}, {"points", points_json(v.leave_bed_out)}}},
           {"skipped", v.skipped}};

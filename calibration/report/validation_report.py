@@ -1,6 +1,6 @@
 """The cross-validation of a fit (fit.json's "validation", from `splash-calibrate fit --validate`):
-each left-out point mean against its prediction, with the DEM mean's error and the packings' spread
-band, and a Markdown table of the skill. Shared by the Sec. III and Sec. IV reports."""
+each left-out point mean against its prediction, with the DEM mean's error and the band the refitted
+model states, and a Markdown table of the skill. Shared by the Sec. III and Sec. IV reports."""
 import os
 
 import matplotlib
@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 FOLDS = (("leave_packing_out", "a packing left out"), ("leave_bed_out", "a bed left out (its packings pooled)"))
-QUANTITIES = (("N_ej", "n_ej", "N_ej, spread band"), ("e", "e", "e, spread band"), ("e_z", "e_z", "e_z, spread band"))
+QUANTITIES = (("N_ej", "n_ej", "N_ej, model's band"), ("e", "e", "e, model's band"), ("e_z", "e_z", "e_z, model's band"))
 
 
 def num(value):
@@ -47,9 +47,12 @@ def markdown(validation):
     """The skill table: the shares within 1 and 2 and the worst |z|, over all points and Fr >= 20."""
     s = validation["spread"]
     md = ["", "## Predicting what the fit left out (`--validate`)", "",
-          f"z = {validation['z']}; the spread band adds the packings' spread of one packing's point mean "
-          f"({100 * s['n_ej_relative']:.1f} % of N_ej, {s['e']:.3f} in e, {s['e_z']:.3f} in e_z, from "
-          f"{s['points']} points). A calibrated band holds about 68 % and 95 % within 1 and 2.", "",
+          f"z = {validation['z']}; with the model's band, the error also holds the band the refitted model "
+          f"states (`Model::uncertainty_bands`): its mean band for a bed's point pooled over the packings, its bed "
+          f"band for one packing's. The packings' spread of one packing's point mean, over all packings ("
+          f"{s['points']} points): N_ej variance {s.get('n_ej_poisson', 0.0):.3g} N_ej + "
+          f"({s['n_ej_relative']:.3g} N_ej)^2, {s['e']:.3f} in e, {s['e_z']:.3f} in e_z. A calibrated band "
+          f"holds about 68 % and 95 % within 1 and 2.", "",
           "| fold | quantity | all: within 1 / 2, worst | Fr >= 20 | near threshold | below threshold |",
           "|---|---|---|---|---|---|"]
     for name, label in FOLDS:

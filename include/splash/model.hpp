@@ -71,6 +71,21 @@ struct EjectaMean {
   Regime regime = Regime::cohesionless;
 };
 
+/// The uncertainty of a calibrated model's means at one impact, as two bands (standard deviations;
+/// docs/theory.md, "Two bands"):
+///   - the mean band: how well the calibration knows the mean over bed realisations (packings) at this
+///     point: the fitted parameters' covariance propagated to the mean, and the finite number of
+///     packings the law rests on. The band a transport code wants for a bed surface large enough to
+///     average over many realisations, or to judge whether two models differ.
+///   - the bed band: where one bed realisation's mean may lie (the mean band and the packings' spread
+///     together). The band to set against one DEM bed, one wind-tunnel sample, one small patch.
+/// A wide mean band outside the calibrated range is the model saying it extrapolates.
+struct UncertaintyBands {
+  double n_ej = 0.0, e = 0.0, e_z = 0.0;                    ///< the means (Model::ejecta, Model::rebound)
+  double n_ej_mean_sd = 0.0, e_mean_sd = 0.0, e_z_mean_sd = 0.0;  ///< the mean band
+  double n_ej_bed_sd = 0.0, e_bed_sd = 0.0, e_z_bed_sd = 0.0;     ///< the bed band (>= the mean band)
+};
+
 class Bed;
 
 /// Errors of every evaluation below (rebound, ejecta, bed): splash::Error for an impossible input
@@ -119,6 +134,12 @@ class SPLASH_API Model {
   /// Standard error of a parameter by its key path in the file (e.g. "ejecta.alpha", or
   /// "distributions.rebound.angle_deg[1]" for one coefficient of a predictor), if the file gives one.
   std::optional<double> uncertainty(std::string_view key) const;
+
+  /// Whether the model states its uncertainty bands (a calibration's [uncertainty.band]).
+  bool has_uncertainty_bands() const noexcept;
+  /// The means and their two bands at one impact (inputs as ejecta() below, the range policy applied).
+  /// Throws Error for a model that states no bands (has_uncertainty_bands()).
+  UncertaintyBands uncertainty_bands(double fr, double theta, double co, double omega) const;
 
   /// Rebound means at angle theta (radians, (0, pi/2]).
   ReboundMean rebound(double theta) const;

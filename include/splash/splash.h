@@ -111,6 +111,22 @@ SPLASH_C_API int32_t splash_bed_ejecta_mean(const splash_bed* bed, double fr, do
 SPLASH_C_API int32_t splash_bed_ejecta_mean_n(const splash_bed* bed, int64_t n, const double* fr,
                                               const double* theta, double* n_ej);
 
+/* The means and their two uncertainty bands at one impact, standard deviations (splash::UncertaintyBands;
+ * docs/theory.md, "Two bands"): the mean band, for the mean over bed realisations, and the bed band,
+ * for one realisation's mean (one DEM packing, one wind-tunnel bed). */
+typedef struct splash_uncertainty_bands {
+  double n_ej, e, e_z;                         /* the means */
+  double n_ej_mean_sd, e_mean_sd, e_z_mean_sd; /* the mean band */
+  double n_ej_bed_sd, e_bed_sd, e_z_bed_sd;    /* the bed band (>= the mean band) */
+} splash_uncertainty_bands;
+
+/* *has = 1 when the model states its uncertainty bands (a calibration's [uncertainty.band]), else 0. */
+SPLASH_C_API int32_t splash_model_has_uncertainty_bands(const splash_model* model, int32_t* has);
+/* The bands at one impact (inputs as splash_ejecta_mean); SPLASH_ERROR_INVALID_ARGUMENT for a model
+ * without them. */
+SPLASH_C_API int32_t splash_uncertainty_bands_at(const splash_model* model, double fr, double theta, double co,
+                                                 double omega, splash_uncertainty_bands* out);
+
 /* ---- Splash events (include/splash/event.hpp; docs/distributions.md) --------------------------------
  * Velocities are in units of sqrt(g d): x along the impact's horizontal motion, z up. Models without
  * distributions (splash_model_has_distributions gives 0) return SPLASH_ERROR_INVALID_ARGUMENT. */

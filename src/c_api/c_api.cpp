@@ -150,6 +150,19 @@ int32_t splash_bed_threshold(const splash_bed* bed, double* fr_c) {
   return guarded([&] { require(fr_c, "fr_c") = require(bed, "bed").bed.fr_c(); });
 }
 
+int32_t splash_model_has_uncertainty_bands(const splash_model* model, int32_t* has) {
+  return guarded([&] { require(has, "has") = require(model, "model").model.has_uncertainty_bands() ? 1 : 0; });
+}
+
+int32_t splash_uncertainty_bands_at(const splash_model* model, double fr, double theta, double co, double omega,
+                                    splash_uncertainty_bands* out) {
+  return guarded([&] {
+    const splash::UncertaintyBands b = require(model, "model").model.uncertainty_bands(fr, theta, co, omega);
+    require(out, "out") = {b.n_ej,         b.e,         b.e_z,         b.n_ej_mean_sd, b.e_mean_sd,
+                           b.e_z_mean_sd, b.n_ej_bed_sd, b.e_bed_sd, b.e_z_bed_sd};
+  });
+}
+
 int32_t splash_bed_ejecta_mean(const splash_bed* bed, double fr, double theta, splash_ejecta_result* out) {
   return guarded([&] { to_c(require(bed, "bed").bed.ejecta(fr, theta), require(out, "out")); });
 }

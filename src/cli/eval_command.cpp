@@ -15,6 +15,7 @@ namespace {
 struct EvalOptions {
   ImpactOptions impact;
   std::string format = "table";
+  bool uncertainty = false;
 };
 
 void run_eval(const EvalOptions& o) {
@@ -25,7 +26,15 @@ void run_eval(const EvalOptions& o) {
   const std::vector<double> cos = cohesion_numbers(o.impact);
   const std::vector<double> omegas = liquid_contents(o.impact);
 
-  TableWriter table({"Fr", "theta_deg", "Co", "Omega", "e", "e_z", "N_ej", "Fr_c", "N0", "Fr_star", "regime"});
+  if (o.uncertainty && !model.has_uncertainty_bands()) {
+    throw Error("--uncertainty: model '" + model.name() + "' states no uncertainty bands (its file has no "
+                "[uncertainty.band]; dem2d-moist has them)");
+  }
+  std::vector<std::string> columns{"Fr", "theta_deg", "Co", "Omega", "e", "e_z", "N_ej", "Fr_c", "N0", "Fr_star", "regime"};
+  if (o.uncertainty) {
+    columns.insert(columns.end(), {"N_ej_mean_sd", "N_ej_bed_sd", "e_mean_sd", "e_bed_sd", "e_z_mean_sd", "e_z_bed_sd"});
+  }
+  TableWriter table(columns);
   for (double theta_deg : thetas) {
     const double theta = radians(theta_deg);
     const ReboundMean r = model.rebound(theta);  // depends on the angle alone
@@ -34,8 +43,13 @@ void run_eval(const EvalOptions& o) {
         const Bed bed = model.bed(co, omega);
         for (double fr : frs) {
           const EjectaMean ej = bed.ejecta(fr, theta);
-          table.add_row({fr, theta_deg, co, omega, r.e, r.e_z, ej.n_ej, ej.fr_c, ej.n0, ej.fr_star,
-                         std::string(ej.regime == Regime::cohesive ? "cohesive" : "cohesionless")});
+          std::vector<Cell> row{fr, theta_deg, co, omega, r.e, r.e_z, ej.n_ej, ej.fr_c, ej.n0, ej.fr_star,
+                                std::string(ej.regime == Regime::cohesive ? "cohesive" : "cohesionless")};
+          if (o.uncertainty) {
+            const UncertaintyBands b = model.uncertainty_bands(fr, theta, co, omega);
+            row.insert(row.end(), {b.n_ej_mean_sd, b.n_ej_bed_sd, b.e_mean_sd, b.e_bed_sd, b.e_z_mean_sd, b.e_z_bed_sd});
+          }
+          table.add_row(std::move(row));
         }
       }
     }
@@ -54,6 +68,10 @@ void add_eval_command(CLI::App& app) {
       "Example: splash eval --fr 10:120:10 --theta 10 --co 10 --omega 0.05");
   add_impact_options(*eval, options->impact);
   eval->add_option("--format", options->format, "Output: table, csv or json")->capture_default_str();
+  eval->add_flag("--uncertainty", options->uncertainty,
+                 "Also the two bands as standard deviations (docs/theory.md, \"Two bands\"): *_mean_sd, how well the "
+                 "mean over bed realisations is known (for a large bed, or to compare models); *_bed_sd, where one "
+                 "realisation's mean may lie (one DEM packing, one wind-tunnel bed)");
   eval->callback([options] { run_eval(*options); });
 }
 

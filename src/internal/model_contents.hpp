@@ -26,10 +26,22 @@ namespace splash::detail {
 inline constexpr std::string_view model_schema_v1 = "splash-model/1";
 inline constexpr std::string_view model_schema_v2 = "splash-model/2";
 
-/// Whether `ejecta` and `cohesion` need schema version 2.
-inline bool needs_schema_v2(const EjectaLaw& ejecta, const std::optional<CohesionLaw>& cohesion) {
+/// The two bands of a calibrated law ([uncertainty.band], schema 2, docs/model-format.md): the
+/// covariance of its fitted parameters in the coordinates the fit used (band_coordinates.hpp), and how
+/// far one packing's point mean strays from the mean over packings.
+struct UncertaintyBand {
+  std::int64_t packings = 1;             ///< K, the packings the law was fitted to
+  std::vector<std::string> coordinates;  ///< "rebound.A", "ln ejecta.Fr_c0", ...
+  std::vector<double> covariance;        ///< n x n over the coordinates, row-major
+  /// One packing's mean N_ej about the mean over packings: variance n_ej_spread_poisson N_ej +
+  /// (n_ej_spread_relative N_ej)^2; of e and e_z: standard deviations.
+  double n_ej_spread_relative = 0.0, n_ej_spread_poisson = 0.0, e_spread = 0.0, e_z_spread = 0.0;
+};
+
+/// Whether the laws (and a band) need schema version 2.
+inline bool needs_schema_v2(const EjectaLaw& ejecta, const std::optional<CohesionLaw>& cohesion, bool band) {
   return ejecta.onset_width != 0.0 || ejecta.threshold_angle_exponent != 0.0 ||
-         (cohesion && cohesion->form == CohesionForm::smooth_power_laws);
+         (cohesion && cohesion->form == CohesionForm::smooth_power_laws) || band;
 }
 
 /// A provenance value of [source]: a string, a number, a boolean, or an array of one of them.
@@ -59,6 +71,7 @@ struct ModelContents {
   /// Standard errors by key path: "ejecta.alpha", and "distributions.ejecta.ln_speed[1]" for a
   /// predictor's coefficient.
   std::vector<std::pair<std::string, double>> uncertainties;
+  std::optional<UncertaintyBand> band;  ///< [uncertainty.band]: what Model::uncertainty_bands needs
 
   const EventLaws* event_laws() const noexcept { return std::get_if<EventLaws>(&families); }
   const ComsaltLaws* comsalt_laws() const noexcept { return std::get_if<ComsaltLaws>(&families); }

@@ -1,6 +1,7 @@
 // Reads model files (docs/model-format.md). toml++ is compiled header-only (src/internal/toml.hpp), so
 // hosts never link it.
 
+#include "band_coordinates.hpp"
 #include "model_impl.hpp"
 #include "model_contents.hpp"
 #include "toml_reader.hpp"
@@ -305,12 +306,67 @@ void read_uncertainty(ModelReader& keys, const std::string& prefix, std::string_
 }
 
 /// [uncertainty.TABLE] KEY = standard error, for keys that exist in the law tables.
-std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root, bool has_cohesion,
-                                                               bool has_distributions) {
+/// [uncertainty.band]: coordinates that name the model's parameters (a logarithm's > 0), a symmetric
+/// covariance over them with variances >= 0 and correlations within [-1, 1], and the spreads.
+UncertaintyBand read_band(ModelReader& root, const toml::table& table, LawSet laws) {
+  ModelReader reader(root.origin(), table, "uncertainty.band");
+  UncertaintyBand band;
+  band.packings = static_cast<std::int64_t>(reader.number("packings", [](double x) { return x >= 1.0 && x <= 1e6 && x == std::floor(x); },
+                                                          "a whole number >= 1"));
+  const toml::node& names = reader.require("coordinates");
+  const toml::array* list = names.as_array();
+  if (!list || list->empty()) reader.fail(&names, "coordinates", "expected a non-empty array of parameter names");
+  for (const toml::node& item : *list) {
+    const auto* name = item.as_string();
+    const BandCoordinate c = name ? band_coordinate(laws, name->get()) : BandCoordinate{};
+    if (!c.field) {
+      reader.fail(&item, "coordinates", "not a parameter of this model's laws: " +
+                                            (name ? "\"" + name->get() + "\"" : std::string("a non-string")) +
+                                            " (expected e.g. \"rebound.A\" or \"ln ejecta.Fr_c0\")");
+    }
+    if (c.logarithm && !(*c.field > 0.0)) reader.fail(&item, "coordinates", "the logarithm of a parameter that is not > 0");
+    band.coordinates.push_back(name->get());
+  }
+  const std::size_t n = band.coordinates.size();
+  const toml::node& matrix = reader.require("covariance");
+  const toml::array* rows = matrix.as_array();
+  if (!rows || rows->size() != n) reader.fail(&matrix, "covariance", "expected " + std::to_string(n) + " rows, one per coordinate");
+  for (const toml::node& row_node : *rows) {
+    const toml::array* row = row_node.as_array();
+    if (!row || row->size() != n) reader.fail(&row_node, "covariance", "expected rows of " + std::to_string(n) + " numbers");
+    for (const toml::node& x : *row) band.covariance.push_back(reader.check_number(x, "covariance", any_finite, "finite"));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double vi = band.covariance[i * n + i];
+    if (!(vi >= 0.0)) reader.fail(&matrix, "covariance", "a variance is < 0 (row " + std::to_string(i + 1) + ")");
+    for (std::size_t j = 0; j < i; ++j) {
+      const double cij = band.covariance[i * n + j], cji = band.covariance[j * n + i];
+      const double bound = std::sqrt(vi * band.covariance[j * n + j]);
+      if (std::fabs(cij - cji) > 1e-9 * bound || std::fabs(cij) > bound * (1.0 + 1e-9)) {
+        reader.fail(&matrix, "covariance", "not a covariance: rows " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
+                                               " are not symmetric or correlate beyond 1");
+      }
+    }
+  }
+  band.n_ej_spread_relative = reader.number("n_ej_spread_relative", non_negative, ">= 0");
+  band.n_ej_spread_poisson = reader.number("n_ej_spread_poisson", non_negative, ">= 0");
+  band.e_spread = reader.number("e_spread", non_negative, ">= 0");
+  band.e_z_spread = reader.number("e_z_spread", non_negative, ">= 0");
+  reader.reject_unknown({"packings", "coordinates", "covariance", "n_ej_spread_relative", "n_ej_spread_poisson", "e_spread",
+                         "e_z_spread"});
+  return band;
+}
+
+std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root, ModelData& data, int schema) {
+  const bool has_cohesion = data.cohesion.has_value(), has_distributions = data.event_laws() != nullptr;
   std::vector<std::pair<std::string, double>> out;
   const toml::table* table = root.subtable("uncertainty", false);
   if (!table) return out;
   ModelReader reader(root.origin(), *table, "uncertainty");
+  if (const toml::table* band = reader.subtable("band", false)) {
+    require_v2(reader, schema, "band");
+    data.band = read_band(root, *band, LawSet{data.rebound, data.ejecta, data.cohesion});
+  }
   struct Section {
     std::string_view name;
     std::initializer_list<std::string_view> keys;
@@ -343,7 +399,7 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
     }
     dist.reject_unknown({"rebound", "ejecta"});
   }
-  reader.reject_unknown({"rebound", "ejecta", "cohesion", "distributions"});
+  reader.reject_unknown({"rebound", "ejecta", "cohesion", "distributions", "band"});
   return out;
 }
 
@@ -400,7 +456,7 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
                              " exceeds 1 at the lowest calibrated angle, " +
                              format_number(data.range.theta.lo * 90.0 / half_pi) + " deg");
   }
-  data.uncertainties = read_uncertainties(root, data.cohesion.has_value(), data.event_laws() != nullptr);
+  data.uncertainties = read_uncertainties(root, data, schema);
   root.reject_unknown({"schema", "name", "description", "source", "rebound", "ejecta", "cohesion", "distributions", "range",
                       "uncertainty"});
   return data;

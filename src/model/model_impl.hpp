@@ -47,16 +47,20 @@ ModelData parse_model(std::string_view text, const std::string& origin);
 
 /// Ejecta of one impact once the bed's factors and threshold `fr_c` are known (validated inputs, no
 /// range policy): the threshold at the impact's angle, the slope and the law's onset.
-inline EjectaMean evaluate_ejecta(const ModelData& data, const CohesionFactors& factors, double fr_c, double fr,
-                                  double theta) {
-  const double e = restitution(data.rebound, sin_impact_angle(theta));
+inline EjectaMean evaluate_ejecta(const ReboundLaw& rebound, const EjectaLaw& ejecta, const CohesionFactors& factors,
+                                  double fr_c, double fr, double theta) {
+  const double e = restitution(rebound, sin_impact_angle(theta));
   EjectaMean out;
-  out.fr_c = threshold_at(data.ejecta, fr_c, e);
-  out.n0 = slope_cohesionless(data.ejecta, e) * factors.n0_factor;
-  out.n_ej = ejecta_with_onset(data.ejecta, out.n0, fr, out.fr_c);
+  out.fr_c = threshold_at(ejecta, fr_c, e);
+  out.n0 = slope_cohesionless(ejecta, e) * factors.n0_factor;
+  out.n_ej = ejecta_with_onset(ejecta, out.n0, fr, out.fr_c);
   out.fr_star = fr * factors.n0_factor;
   out.regime = factors.cohesive ? Regime::cohesive : Regime::cohesionless;
   return out;
+}
+inline EjectaMean evaluate_ejecta(const ModelData& data, const CohesionFactors& factors, double fr_c, double fr,
+                                  double theta) {
+  return evaluate_ejecta(data.rebound, data.ejecta, factors, fr_c, fr, theta);
 }
 
 /// Which calibrated-range warnings a model has already printed (one per variable).

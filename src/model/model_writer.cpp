@@ -126,6 +126,25 @@ toml::table uncertainty_table(const std::vector<std::pair<std::string, double>>&
   return root;
 }
 
+/// [uncertainty.band]: the covariance as one array per row.
+toml::table band_table(const UncertaintyBand& b) {
+  const std::size_t n = b.coordinates.size();
+  toml::array names, rows;
+  for (const auto& c : b.coordinates) names.push_back(c);
+  for (std::size_t i = 0; i < n; ++i) {
+    toml::array row;
+    for (std::size_t j = 0; j < n; ++j) row.push_back(b.covariance[i * n + j]);
+    rows.push_back(std::move(row));
+  }
+  return toml::table{{"packings", b.packings},
+                     {"coordinates", std::move(names)},
+                     {"covariance", std::move(rows)},
+                     {"n_ej_spread_relative", b.n_ej_spread_relative},
+                     {"n_ej_spread_poisson", b.n_ej_spread_poisson},
+                     {"e_spread", b.e_spread},
+                     {"e_z_spread", b.e_z_spread}};
+}
+
 /// One top-level section, as toml++ writes a table of one key.
 void section(std::ostream& out, const char* key, toml::table table) {
   out << "\n" << toml::table{{key, std::move(table)}} << "\n";
@@ -135,7 +154,7 @@ void section(std::ostream& out, const char* key, toml::table table) {
 
 std::string write_model_toml(const ModelContents& m) {
   std::ostringstream out;
-  const std::string_view schema = needs_schema_v2(m.ejecta, m.cohesion) ? model_schema_v2 : model_schema_v1;
+  const std::string_view schema = needs_schema_v2(m.ejecta, m.cohesion, m.band.has_value()) ? model_schema_v2 : model_schema_v1;
   out << toml::table{{"schema", std::string(schema)}} << "\n" << toml::table{{"name", m.name}} << "\n";
   if (!m.description.empty()) out << toml::table{{"description", m.description}} << "\n";
   section(out, "source", source_table(m));
@@ -148,7 +167,11 @@ std::string write_model_toml(const ModelContents& m) {
                                     {"theta_deg", interval(m.range_theta_deg)},
                                     {"Co", interval(m.range.co)},
                                     {"Omega", interval(m.range.omega)}});
-  if (!m.uncertainties.empty()) section(out, "uncertainty", uncertainty_table(m.uncertainties));
+  if (!m.uncertainties.empty() || m.band) {
+    toml::table uncertainty = uncertainty_table(m.uncertainties);
+    if (m.band) uncertainty.insert("band", band_table(*m.band));
+    section(out, "uncertainty", std::move(uncertainty));
+  }
   return out.str();
 }
 

@@ -22,9 +22,12 @@ struct Truth {
   splash::CohesionLaw cohesion{5.0, 0.01, 0.40, 0.45, 0.125, 0.11};
 };
 
+const std::vector<double> paper_froude{20.0, 40.0, 60.0, 80.0, 100.0, 120.0};
+
 /// The paper's design: Co from 0.1 to 1000 at Omega = 1 % and Omega from 0.01 % to 10 % at Co = 100,
-/// at 10 deg and Fr = 20 to 120, 30 impacts a point; Poisson counts about Eqs. 22-24, Gaussian rebounds.
-std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed) {
+/// at 10 and 40 deg and Fr = 20 to 120 (or `froude`), 30 impacts a point; Poisson counts about the
+/// truth's law (Eqs. 22-24, or their smooth form), Gaussian rebounds.
+std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed, const std::vector<double>& froude = paper_froude) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   std::vector<std::pair<double, double>> beds;
@@ -36,8 +39,9 @@ std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed)
     const auto f = splash::cohesion_factors(t.cohesion, co, omega);
     for (double theta : {10.0, 40.0}) {
       const double e = t.rebound.A - t.rebound.B * std::sin(theta * pi / 180.0);
-      for (double fr : {20.0, 40.0, 60.0, 80.0, 100.0, 120.0}) {
-        const double mean = splash::ejecta_mean_linear(t.ejecta.alpha * (1 - e * e) * f.n0_factor, fr, t.ejecta.fr_c0 * f.fr_c_factor);
+      for (double fr : froude) {
+        const double fr_c = splash::threshold_at_restitution(t.ejecta, t.ejecta.fr_c0 * f.fr_c_factor, e);
+        const double mean = splash::ejecta_mean(t.ejecta, t.ejecta.alpha * (1 - e * e) * f.n0_factor, fr, fr_c);
         std::poisson_distribution<int> count(mean > 0.0 ? mean : 1e-12);
         for (int r = 0; r < 30; ++r) {
           results::ImpactRecord rec;
@@ -66,7 +70,7 @@ double z_of(const fit::Estimate& e, double truth) { return std::abs(e.value - tr
 
 TEST(CohesiveFit, RecoversTheCombinedLawOfEqs22To24) {
   const Truth t;
-  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 11), 40);
+  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 11), 40, 1, fit::WetLaw::paper);
   EXPECT_TRUE(f.co_fitted);
   EXPECT_TRUE(f.omega_fitted);
   EXPECT_EQ(f.theta_ref, 10.0);
@@ -87,15 +91,44 @@ TEST(CohesiveFit, RecoversSeparateBreaksOfThresholdAndSlope) {
   Truth t;
   t.cohesion.co_c0 = 2.0;
   t.cohesion.co_c0_n0 = 20.0;
-  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 21), 40);
+  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 21), 40, 1, fit::WetLaw::paper);
   EXPECT_LT(z_of(f.co_c0, 2.0), 3.0) << f.co_c0.value << " +- " << f.co_c0.uncertainty();
   EXPECT_LT(z_of(f.co_c0_n0, 20.0), 3.0) << f.co_c0_n0.value << " +- " << f.co_c0_n0.uncertainty();
   EXPECT_LT(z_of(f.beta_n0, 0.45), 3.0) << f.beta_n0.value;
   EXPECT_LT(z_of(f.beta_frc, 0.40), 3.0) << f.beta_frc.value;
 }
 
+TEST(CohesiveFit, RecoversTheSmoothLaw) {
+  // Counts drawn from the smooth law (docs/theory.md: onset w = 0.5, gamma = 1, the smooth power laws
+  // with the DEM's two breaks far apart) on the paper's beds with Fr from 10 up, where the onset
+  // shows: N0's law, the onset and gamma within three of their errors (the larger of the fit's and
+  // the bootstrap's).
+  Truth t;
+  t.ejecta = {16.0, 0.7, 0.5, 1.0};
+  t.cohesion = {300.0, 0.01, 0.15, 0.9, 0.05, 0.35, 15.0, splash::CohesionForm::smooth_power_laws};
+  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 31, {10.0, 15.0, 20.0, 30.0, 40.0, 60.0, 80.0, 120.0}), 20);
+  EXPECT_EQ(f.law, fit::WetLaw::smooth);
+  const std::pair<const fit::Estimate*, double> checks[] = {{&f.alpha, 0.7},     {&f.onset_width, 0.5}, {&f.gamma, 1.0},
+                                                            {&f.co_c0_n0, 15.0}, {&f.beta_n0, 0.9},     {&f.delta_n0, 0.35}};
+  for (const auto& [est, truth] : checks) {
+    EXPECT_GT(est->uncertainty(), 0.0);
+    EXPECT_LT(z_of(*est, truth), 3.0) << est->value << " +- " << est->uncertainty() << " against " << truth;
+  }
+  // A threshold that rises slowly with Co is Fr_c0 (1 + X_F) with X_F of small exponent: Fr_c0, Co_c0
+  // and beta_Frc trade against each other, and only the thresholds they give are sharp. Those of the
+  // beds where N0 is large (Co <= 100) come back within 10 %.
+  splash::CohesionLaw fitted = t.cohesion;
+  fitted.co_c0 = f.co_c0.value;
+  fitted.beta_frc = f.beta_frc.value;
+  fitted.delta_frc = f.delta_frc.value;
+  for (const auto& [co, omega] : {std::pair{1.0, 0.01}, std::pair{10.0, 0.01}, std::pair{100.0, 0.01}, std::pair{100.0, 0.001}}) {
+    const double truth = 16.0 * splash::cohesion_factors(t.cohesion, co, omega).fr_c_factor;
+    EXPECT_NEAR(f.fr_c0.value * splash::cohesion_factors(fitted, co, omega).fr_c_factor / truth, 1.0, 0.10) << co << " " << omega;
+  }
+}
+
 TEST(CohesiveFit, SeriesFollowEqs13To14And20To21) {
-  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(Truth{}, 12), 40);
+  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(Truth{}, 12), 40, 1, fit::WetLaw::paper);
   ASSERT_EQ(f.series.size(), 2u);
   const fit::SeriesFit& co = f.series[0];
   EXPECT_EQ(co.variable, "Co");
@@ -119,7 +152,7 @@ TEST(CohesiveFit, ExponentsStayWithinTheLawsBounds) {
   t.cohesion.delta_n0 = 0.0;
   int held = 0;
   for (std::uint64_t seed = 40; seed < 46; ++seed) {
-    const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, seed), 0);
+    const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, seed), 0, 1, fit::WetLaw::paper);
     EXPECT_GE(f.delta_n0.value, 0.0);
     EXPECT_GE(f.beta_n0.value, 0.0);
     for (const auto& [name, preferred] : f.at_bound) {
@@ -138,7 +171,7 @@ TEST(CohesiveFit, ADryOnlyCampaignKeepsThePapersCohesionLaw) {
   Truth t;
   auto data = synthetic(t, 13);
   data.erase(std::remove_if(data.begin(), data.end(), [](const auto& r) { return r.co != 0.1; }), data.end());
-  const fit::CohesiveFit f = fit::fit_cohesive(data, 0);
+  const fit::CohesiveFit f = fit::fit_cohesive(data, 0, 1, fit::WetLaw::paper);
   EXPECT_FALSE(f.co_fitted);
   EXPECT_FALSE(f.omega_fitted);
   EXPECT_EQ(f.co_c0.value, 5.0);
@@ -156,12 +189,15 @@ TEST(CohesiveFit, CombinedLawOfTheDemDoesNotDependOnTheBootstrap) {
     ASSERT_FALSE(r.empty()) << name;
     records.insert(records.end(), r.begin(), r.end());
   }
-  const fit::CohesiveFit plain = fit::fit_cohesive(records, 0), bootstrapped = fit::fit_cohesive(records, 20);
-  EXPECT_EQ(bootstrapped.bootstrap_samples, 20);
-  for (auto member : {&fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::co_c0,
-                      &fit::CohesiveFit::beta_frc, &fit::CohesiveFit::beta_n0, &fit::CohesiveFit::delta_frc,
-                      &fit::CohesiveFit::delta_n0}) {
-    EXPECT_NEAR((bootstrapped.*member).value, (plain.*member).value, 1e-6 * (1.0 + std::fabs((plain.*member).value)));
+  for (const fit::WetLaw law : {fit::WetLaw::paper, fit::WetLaw::smooth}) {
+    const fit::CohesiveFit plain = fit::fit_cohesive(records, 0, 1, law), bootstrapped = fit::fit_cohesive(records, 20, 1, law);
+    EXPECT_EQ(bootstrapped.bootstrap_samples, 20);
+    for (auto member : {&fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::co_c0,
+                        &fit::CohesiveFit::beta_frc, &fit::CohesiveFit::beta_n0, &fit::CohesiveFit::delta_frc,
+                        &fit::CohesiveFit::delta_n0, &fit::CohesiveFit::onset_width, &fit::CohesiveFit::gamma}) {
+      EXPECT_NEAR((bootstrapped.*member).value, (plain.*member).value, 1e-6 * (1.0 + std::fabs((plain.*member).value)))
+          << fit::wet_law_name(law);
+    }
   }
 }
 

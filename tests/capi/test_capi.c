@@ -237,6 +237,28 @@ static void test_floating_point_guard(void) {
   splash_model_free(m);
 }
 
+/* The bands through the C API are the C++ library's, and a model without them says so. */
+static void test_uncertainty_bands(void) {
+  splash_model* m = NULL;
+  CHECK(splash_model_open("dem2d-moist", SPLASH_RANGE_ERROR, &m) == SPLASH_OK);
+  int32_t has = -1;
+  CHECK(splash_model_has_uncertainty_bands(m, &has) == SPLASH_OK && has == 1);
+  splash_uncertainty_bands b;
+  CHECK(splash_uncertainty_bands_at(m, 60.0, 10 * deg, 10.0, 0.01, &b) == SPLASH_OK);
+  splash_ejecta_result ej;
+  CHECK(splash_ejecta_mean(m, 60.0, 10 * deg, 10.0, 0.01, &ej) == SPLASH_OK && b.n_ej == ej.n_ej);
+  CHECK(b.n_ej_mean_sd > 0.0 && b.n_ej_bed_sd > b.n_ej_mean_sd && b.e_bed_sd > b.e_mean_sd);
+  CHECK(b.n_ej_mean_sd < 0.5 * b.n_ej); /* a band, not noise: under half the mean at Fr = 60 */
+  splash_model_free(m);
+  CHECK(splash_model_open(NULL, SPLASH_RANGE_ERROR, &m) == SPLASH_OK);
+  CHECK(splash_model_has_uncertainty_bands(m, &has) == SPLASH_OK && has == 0);
+  CHECK(splash_uncertainty_bands_at(m, 60.0, 10 * deg, 10.0, 0.01, &b) == SPLASH_ERROR_INVALID_ARGUMENT);
+  char msg[256];
+  CHECK(splash_last_error(msg, (int32_t)sizeof msg, NULL) == SPLASH_OK && strstr(msg, "states no uncertainty bands") != NULL);
+  CHECK(splash_uncertainty_bands_at(NULL, 60.0, 10 * deg, 10.0, 0.01, &b) == SPLASH_ERROR_INVALID_ARGUMENT);
+  splash_model_free(m);
+}
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: test_capi MODELS_DIR\n");
@@ -247,6 +269,7 @@ int main(int argc, char** argv) {
   test_builtin_list_and_units();
   test_floating_point_guard();
   test_sampling();
+  test_uncertainty_bands();
   printf("%d passed, %d failed\n", checks - failures, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -59,6 +59,20 @@ TEST(CliEval, Fig10CheckValueAsCsv) {
             "0.1682368026805888,37.185018473088554,cohesive\n");
 }
 
+TEST(CliEval, UncertaintyAddsTheTwoBands) {
+  // The columns are Model::uncertainty_bands' (its tests check them against the covariance); the bed
+  // band holds the mean band and the packings' spread, so it is the wider.
+  const CliRun r = splash("eval --model dem2d-moist --fr 20,80 --theta 10 --co 10 --omega 0.01 --uncertainty --format csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            "Fr,theta_deg,Co,Omega,e,e_z,N_ej,Fr_c,N0,Fr_star,regime,N_ej_mean_sd,N_ej_bed_sd,e_mean_sd,e_bed_sd,e_z_mean_sd,"
+            "e_z_bed_sd");
+  EXPECT_EQ(count_lines(r.out), 3);
+  const CliRun none = splash("eval --fr 20 --theta 10 --uncertainty");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("--uncertainty: model 'ralaiarisoa2022' states no uncertainty bands"), std::string::npos) << none.err;
+}
+
 TEST(CliEval, SweepsTabulateEveryCombination) {
   const CliRun r = splash("eval --fr 10:120:10 --theta 10,40 --co 0,100 --omega 0.01 --format csv");
   ASSERT_EQ(r.status, 0) << r.err;

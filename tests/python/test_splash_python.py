@@ -64,6 +64,22 @@ class NumpyArrays(unittest.TestCase):
         self.assertAlmostEqual(d["fr_c"], 12 * 20 ** 0.4, places=12)
 
 
+class UncertaintyBands(unittest.TestCase):
+    def test_the_clis_bands_and_a_model_without_them(self):
+        model = splash.Model("dem2d-moist")
+        self.assertTrue(model.has_uncertainty_bands)
+        b = model.uncertainty_bands(40.0, radians(10), co=100, omega=0.01)
+        (row,) = cli_table("--model", "dem2d-moist", "--fr", "40", "--theta", "10", "--co", "100", "--omega", "0.01",
+                           "--uncertainty")
+        for key, column in (("n_ej", "N_ej"), ("n_ej_mean_sd", "N_ej_mean_sd"), ("n_ej_bed_sd", "N_ej_bed_sd"),
+                            ("e_bed_sd", "e_bed_sd")):
+            self.assertEqual(b[key], float(row[column]), key)  # shortest text reads back to the same double
+        self.assertFalse(splash.Model().has_uncertainty_bands)
+        with self.assertRaises(splash.SplashError) as ctx:
+            splash.Model().uncertainty_bands(40.0, radians(10))
+        self.assertIn("states no uncertainty bands", str(ctx.exception))
+
+
 class Errors(unittest.TestCase):
     def test_bad_input_raises_with_the_librarys_message(self):
         with self.assertRaises(splash.SplashError) as ctx:

@@ -5,6 +5,8 @@
 // the same way by every path.
 #include <splash/splash.hpp>
 
+#include "schema_two_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,44 +108,9 @@ TEST(SmoothCohesion, TwoAtTheBreakThePowerLawFarAboveOneFarBelow) {
   EXPECT_FALSE(dry.cohesive);
 }
 
-const char* const schema_2_model = R"(schema = "splash-model/2"
-name = "smooth"
-
-[source]
-kind = "calibration"
-citation = "unit test"
-
-[rebound]
-A = 0.72
-B = 0.41
-A_z = 0.37
-B_z = 0.22
-
-[ejecta]
-Fr_c0 = 16.0
-alpha = 0.7
-onset_width = 0.58
-threshold_angle_exponent = 1.0
-
-[cohesion]
-form = "smooth_power_laws"
-Co_c0 = 800.0
-Co_c0_N0 = 17.0
-Omega0 = 0.01
-beta_Frc = 0.13
-beta_N0 = 0.95
-delta_Frc = 0.02
-delta_N0 = 0.35
-
-[range]
-Fr = [10.0, 120.0]
-theta_deg = [10.0, 60.0]
-Co = [0.0, 1000.0]
-Omega = [0.0, 0.1]
-)";
 
 TEST(SchemaTwoModel, EveryPathGivesTheLawsOfLawsHpp) {
-  const auto model = splash::Model::from_toml(schema_2_model, "smooth.toml");
+  const auto model = splash::Model::from_toml(schema_two_model(), "smooth.toml");
   const splash::Bed bed = model.bed(30.0, 0.02);
   const std::vector<double> fr{12.0, 20.0, 35.0, 60.0, 110.0}, theta{radians(10), radians(25), radians(40), radians(55), radians(60)};
   std::vector<double> batched(fr.size());

@@ -23,7 +23,8 @@ import os
 import numpy as np
 
 from . import _events
-from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError, _POLICIES, _EjectaResult, _arrays,
+from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError, _POLICIES, _EjectaResult,
+                    _UncertaintyBands, _arrays, _bands_at, _has_bands,
                     _bed_ejecta_n, _bed_free, _bed_open, _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one,
                     _froude, _lib, _model_count, _model_free, _model_name, _model_name_at, _model_open, _ptr,
                     _rebound_n, _string, _vp)
@@ -103,6 +104,22 @@ class Model:
         _check(_ejecta_one(self._handle, float(fr), float(theta), float(co), float(omega), ctypes.byref(r)))
         return {"n_ej": r.n_ej, "fr_c": r.fr_c, "n0": r.n0, "fr_star": r.fr_star,
                 "regime": "cohesive" if r.regime == 1 else "cohesionless"}
+
+    @property
+    def has_uncertainty_bands(self):
+        """Whether the model states its uncertainty bands (a calibration's [uncertainty.band])."""
+        flag = ctypes.c_int32()
+        _check(_has_bands(self._handle, ctypes.byref(flag)))
+        return bool(flag.value)
+
+    def uncertainty_bands(self, fr, theta, co=0.0, omega=0.0):
+        """One impact: the means n_ej, e, e_z and their two bands as standard deviations (docs/theory.md,
+        "Two bands"): *_mean_sd, how well the mean over bed realisations is known, and *_bed_sd, where
+        one realisation's mean (one packing, one wind-tunnel bed) may lie. A dict; raises SplashError
+        for a model without bands."""
+        r = _UncertaintyBands()
+        _check(_bands_at(self._handle, float(fr), float(theta), float(co), float(omega), ctypes.byref(r)))
+        return {name: getattr(r, name) for name, _ in _UncertaintyBands._fields_}
 
     def bed(self, co, omega):
         """The model bound to one bed: what depends on (Co, Omega) alone is computed once."""

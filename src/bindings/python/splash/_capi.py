@@ -29,6 +29,11 @@ class _EjectaResult(ctypes.Structure):
                 ("fr_star", ctypes.c_double), ("regime", ctypes.c_int32), ("reserved", ctypes.c_int32)]
 
 
+class _UncertaintyBands(ctypes.Structure):
+    _fields_ = [(name, ctypes.c_double) for name in ("n_ej", "e", "e_z", "n_ej_mean_sd", "e_mean_sd", "e_z_mean_sd",
+                                                     "n_ej_bed_sd", "e_bed_sd", "e_z_bed_sd")]
+
+
 def _declare(name, *argtypes):
     f = getattr(_lib, name)
     f.argtypes = list(argtypes)
@@ -48,6 +53,9 @@ _rebound_n = _declare("splash_rebound_mean_n", _vp, ctypes.c_int64, _double_p, _
 _ejecta_one = _declare("splash_ejecta_mean", _vp, ctypes.c_double, ctypes.c_double, ctypes.c_double, ctypes.c_double,
                        ctypes.POINTER(_EjectaResult))
 _ejecta_n = _declare("splash_ejecta_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p, _double_p, _double_p)
+_has_bands = _declare("splash_model_has_uncertainty_bands", _vp, _i32p)
+_bands_at = _declare("splash_uncertainty_bands_at", _vp, ctypes.c_double, ctypes.c_double, ctypes.c_double,
+                     ctypes.c_double, ctypes.POINTER(_UncertaintyBands))
 _bed_open = _declare("splash_bed_open", _vp, ctypes.c_double, ctypes.c_double, ctypes.POINTER(_vp))
 _bed_free = _declare("splash_bed_free", _vp)
 _bed_threshold = _declare("splash_bed_threshold", _vp, _double_p)

@@ -1,0 +1,91 @@
+// Model::uncertainty_bands: the fitted parameters' covariance ([uncertainty.band]) propagated to the
+// means by central differences in the fit's own coordinates, and the packings' spread of a point mean
+// (docs/theory.md, "Two bands").
+#include <splash/errors.hpp>
+#include <splash/model.hpp>
+
+#include "band_coordinates.hpp"
+#include "elementary.hpp"
+#include "laws/law_kernels.hpp"
+#include "model_impl.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace splash {
+namespace {
+
+using Means = std::array<double, 3>;  // N_ej, e, e_z
+
+Means means_of(const detail::LawSet& laws, double fr, double theta, double co, double omega) {
+  const CohesionFactors f = laws.cohesion ? detail::cohesion(*laws.cohesion, co, omega) : CohesionFactors{};
+  const EjectaMean ej = detail::evaluate_ejecta(laws.rebound, laws.ejecta, f, laws.ejecta.fr_c0 * f.fr_c_factor, fr, theta);
+  const double s = detail::sin_impact_angle(theta);
+  return {ej.n_ej, detail::restitution(laws.rebound, s), detail::vertical_restitution(laws.rebound, s)};
+}
+
+/// The means with coordinate `c` moved by `step` (in its own scale: the logarithm's, or the value's).
+Means means_moved(const detail::ModelData& data, const std::string& c, double step, double fr, double theta, double co,
+                  double omega) {
+  detail::LawSet laws{data.rebound, data.ejecta, data.cohesion};
+  const detail::BandCoordinate at = detail::band_coordinate(laws, c);
+  *at.field = at.logarithm ? *at.field * std::exp(step) : *at.field + step;
+  return means_of(laws, fr, theta, co, omega);
+}
+
+}  // namespace
+
+bool Model::has_uncertainty_bands() const noexcept { return impl_->data.band.has_value(); }
+
+UncertaintyBands Model::uncertainty_bands(double fr, double theta, double co, double omega) const {
+  const detail::ModelData& data = impl_->data;
+  if (!data.band) {
+    throw Error("model '" + data.name + "' states no uncertainty bands (its file has no [uncertainty.band]; models "
+                "calibrated by splash-calibrate fit of wet beds have them)");
+  }
+  // The checks and range policy of the means themselves.
+  const EjectaMean ej = ejecta(fr, theta, co, omega);
+  const ReboundMean rb = rebound(theta);
+  const detail::UncertaintyBand& band = *data.band;
+  const std::size_t n = band.coordinates.size();
+  // d(means)/d(coordinate) by central differences, a thousandth of the coordinate's own sd wide: well
+  // inside the range over which the laws are linear in it (a hinge's kink is averaged over).
+  std::vector<Means> gradient(n, Means{0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sd = std::sqrt(band.covariance[i * n + i]);
+    if (!(sd > 0.0)) continue;
+    const double h = 1e-3 * sd;
+    const Means up = means_moved(data, band.coordinates[i], h, fr, theta, co, omega);
+    const Means down = means_moved(data, band.coordinates[i], -h, fr, theta, co, omega);
+    for (int q = 0; q < 3; ++q) gradient[i][q] = (up[q] - down[q]) / (2.0 * h);
+  }
+  Means parameter_variance{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      for (int q = 0; q < 3; ++q) parameter_variance[q] += gradient[i][q] * band.covariance[i * n + j] * gradient[j][q];
+    }
+  }
+  const double relative = band.n_ej_spread_relative * ej.n_ej;
+  const Means spread_variance{band.n_ej_spread_poisson * ej.n_ej + relative * relative, band.e_spread * band.e_spread,
+                              band.e_z_spread * band.e_z_spread};
+  const double k = static_cast<double>(band.packings);
+  Means mean_sd{}, bed_sd{};
+  for (int q = 0; q < 3; ++q) {
+    const double mean_variance = parameter_variance[q] + spread_variance[q] / k;
+    mean_sd[q] = std::sqrt(mean_variance);
+    bed_sd[q] = std::sqrt(mean_variance + spread_variance[q]);
+  }
+  UncertaintyBands out;
+  out.n_ej = ej.n_ej;
+  out.e = rb.e;
+  out.e_z = rb.e_z;
+  out.n_ej_mean_sd = mean_sd[0];
+  out.e_mean_sd = mean_sd[1];
+  out.e_z_mean_sd = mean_sd[2];
+  out.n_ej_bed_sd = bed_sd[0];
+  out.e_bed_sd = bed_sd[1];
+  out.e_z_bed_sd = bed_sd[2];
+  return out;
+}
+
+}  // namespace splash
