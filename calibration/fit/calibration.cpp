@@ -4,6 +4,7 @@
 #include "results/tables.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 
 namespace fit {
@@ -87,9 +88,13 @@ void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int boots
   const auto& packings = c.wet_packings.fits;
   add_packing_spread(f, packings,
                      {&CohesiveFit::A, &CohesiveFit::B, &CohesiveFit::A_z, &CohesiveFit::B_z, &CohesiveFit::fr_c0,
-                      &CohesiveFit::alpha, &CohesiveFit::co_c0, &CohesiveFit::beta_frc, &CohesiveFit::beta_n0,
-                      &CohesiveFit::delta_frc, &CohesiveFit::delta_n0});
+                      &CohesiveFit::alpha, &CohesiveFit::co_c0, &CohesiveFit::beta_frc, &CohesiveFit::beta_n0});
   if (law == WetLaw::smooth) add_packing_spread(f, packings, {&CohesiveFit::onset_width, &CohesiveFit::gamma});
+  // The Omega exponents' spread over the packings whose beds vary in Omega: a packing without such
+  // beds keeps the paper's values, which are no sample of it.
+  std::vector<CohesiveFit> with_omega;
+  std::copy_if(packings.begin(), packings.end(), std::back_inserter(with_omega), [](const auto& p) { return p.omega_fitted; });
+  add_packing_spread(f, with_omega, {&CohesiveFit::delta_frc, &CohesiveFit::delta_n0});
   // N0's own break has a spread only where every fit has one (0 means the law's single break).
   if (f.co_c0_n0.value > 0.0 &&
       std::all_of(packings.begin(), packings.end(), [](const auto& p) { return p.co_c0_n0.value > 0.0; })) {

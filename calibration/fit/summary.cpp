@@ -143,8 +143,13 @@ void wet_summary(Text& t, const Calibration& c, const std::string& model_path) {
           s.fr_c->x_c.uncertainty(), s.fr_c->exponent.value, s.fr_c->exponent.uncertainty(), s.n0->x_c.value,
           s.n0->x_c.uncertainty(), s.n0->exponent.value, s.n0->exponent.uncertainty());
   }
-  t.add("combined law (Eqs. 22-24):\n");
+  t.add(f.law == WetLaw::smooth ? "combined law, smooth form (docs/theory.md; --wet-law smooth):\n"
+                                 : "combined law (Eqs. 22-24; --wet-law paper):\n");
   common_rows(t, f.A, f.B, f.A_z, f.B_z, "Fr_c0", f.fr_c0, f.alpha);
+  if (f.law == WetLaw::smooth) {
+    row(t, "onset w", f.onset_width, 0.0);
+    row(t, "gamma", f.gamma, 0.0);
+  }
   row(t, "Co_c0", f.co_c0, 5.0);
   if (f.co_c0_n0.value > 0.0) row(t, "Co_c0_N0", f.co_c0_n0, 5.0);
   row(t, "beta_Frc", f.beta_frc, 0.4);
@@ -197,7 +202,8 @@ Json dry_json(const Calibration& c, const std::string& model_path) {
 
 /// The combined law's estimates and the series' power laws of a wet fit.
 Json cohesive_laws(const CohesiveFit& f) {
-  Json j = {{"A", estimate(f.A)},
+  Json j = {{"law", wet_law_name(f.law)},
+            {"A", estimate(f.A)},
             {"B", estimate(f.B)},
             {"A_z", estimate(f.A_z)},
             {"B_z", estimate(f.B_z)},
@@ -208,7 +214,9 @@ Json cohesive_laws(const CohesiveFit& f) {
             {"beta_Frc", estimate(f.beta_frc)},
             {"beta_N0", estimate(f.beta_n0)},
             {"delta_Frc", estimate(f.delta_frc)},
-            {"delta_N0", estimate(f.delta_n0)}};
+            {"delta_N0", estimate(f.delta_n0)},
+            {"onset_width", estimate(f.onset_width)},
+            {"threshold_angle_exponent", estimate(f.gamma)}};
   Json series = Json::array();
   for (const auto& s : f.series) {
     series.push_back({{"variable", s.variable}, {"fixed", s.fixed}, {"Fr_c", power_law(s.fr_c)}, {"N0", power_law(s.n0)},

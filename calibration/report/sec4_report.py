@@ -127,7 +127,7 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
     if series and series["N0"]:
         inset.plot(xs, broken(series["N0"], xs), "C0--", lw=1)
     both = [(c, fixed) if variable == "Co" else (fixed, c) for c in xs]
-    ax.plot(xs, [law.fr_c(c, o) for c, o in both], "C2-", lw=1, label="combined law (this fit, Eq. 22)")
+    ax.plot(xs, [law.fr_c(c, o) for c, o in both], "C2-", lw=1, label="combined law (this fit)")
     inset.plot(xs, [law.n0(c, o, theta) for c, o in both], "C2-", lw=1)
     if variable == "Co":
         paper_frc = PAPER["Fr_c0"] * np.maximum(1, xs / PAPER["Co_c"]) ** PAPER["beta1"]
@@ -351,10 +351,15 @@ def main():
                    f"| {name} | Omega_c (from N0) | {fmt(s['N0']['x_c'])} | 1e-4 |",
                    f"| {name} | delta1 | {fmt(s['Fr_c']['exponent'])} | 0.125 |",
                    f"| {name} | delta2 | {-s['N0']['exponent']['value']:.3g} +- {se(s['N0']['exponent']):.2g} | 0.11 |"]
-    md += ["", "## The combined law (Eqs. 22-24), fitted to every impact", "", "| parameter | this DEM | paper |", "|---|---|---|"]
+    smooth = fit.get("law") == "smooth"
+    title = ("the smooth form (docs/theory.md: smooth onset, threshold on the energy the bed takes, smooth power laws)"
+             if smooth else "Eqs. 22-24")
+    md += ["", f"## The combined law, {title}, fitted to every impact", "", "| parameter | this DEM | paper |", "|---|---|---|"]
     rows = [("A", "0.87"), ("B", "0.72"), ("A_z", "0.30"), ("B_z", "0.15"), ("Fr_c0", "12"), ("alpha", "0.61"),
             ("Co_c0", "5"), ("Co_c0_N0", "5 (one break)"), ("beta_Frc", "0.4 (beta)"), ("beta_N0", "0.4 (beta)"), ("delta_Frc", "0.125 (delta)"),
             ("delta_N0", "0.125 (delta)")]
+    if smooth:
+        rows += [("onset_width", "0 (the hinge)"), ("threshold_angle_exponent", "0 (no angle)")]
     for key, paper in rows:
         kept = (key in ("Co_c0", "beta_Frc", "beta_N0") and not fit["co_fitted"]) or \
                (key in ("delta_Frc", "delta_N0") and not fit["omega_fitted"])

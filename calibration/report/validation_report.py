@@ -49,7 +49,8 @@ def markdown(validation):
     md = ["", "## Predicting what the fit left out (`--validate`)", "",
           f"z = {validation['z']}; with the model's band, the error also holds the band the refitted model "
           f"states (`Model::uncertainty_bands`): its mean band for a bed's point pooled over the packings, its bed "
-          f"band for one packing's. The packings' spread of one packing's point mean, over all packings ("
+          f"band for one packing's (a model without bands, as a dry calibration: the training packings' spread "
+          f"alone). The packings' spread of one packing's point mean, over all packings ("
           f"{s['points']} points): N_ej variance {s.get('n_ej_poisson', 0.0):.3g} N_ej + "
           f"({s['n_ej_relative']:.3g} N_ej)^2, {s['e']:.3f} in e, {s['e_z']:.3f} in e_z. A calibrated band "
           f"holds about 68 % and 95 % within 1 and 2.", "",
@@ -67,9 +68,25 @@ def markdown(validation):
                     cells.append("-" if not k["points"] else
                                  f"{100 * k['within_1']:.0f} % / {100 * k['within_2']:.0f} %, {k['worst']:.1f}")
                 md.append(f"| {label} | {row_name} | " + " | ".join(cells) + " |")
+    widths = band_widths(validation)
+    if widths:
+        md += ["", "How wide the model's band is for N_ej, beside the DEM's own standard errors (medians over the "
+               "left-out points with Fr >= 20):", "", "| fold | band sd | DEM s.e. |", "|---|---|---|"]
+        md += [f"| {label} | {band:.3g} | {se:.3g} |" for label, band, se in widths]
     for s in validation["skipped"]:
         md.append(f"\nSkipped: {s}")
     return md
+
+
+def band_widths(validation):
+    """(fold, median band sd, median DEM s.e.) of N_ej over the left-out points with Fr >= 20."""
+    out = []
+    for name, label in FOLDS:
+        pts = [p for p in validation[name]["points"] if p["Fr"] >= 20 and "n_ej_band_sd" in p]
+        if pts:
+            out.append((label, float(np.median([num(p["n_ej_band_sd"]) for p in pts])),
+                        float(np.nanmedian([num(p["n_ej_se"]) for p in pts]))))
+    return out
 
 
 def section(fit, out):

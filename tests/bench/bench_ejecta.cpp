@@ -1,5 +1,6 @@
 // Ejecta-mean evaluation rate: scalar and batched, on one bed and with the bed changing at every impact.
-// Targets (issue 2): >= 1e8 evaluations/s/core batched over one bed, >= 1e7 when Co and Omega change.
+// Targets (issue 2): >= 1e8 evaluations/s/core batched over one bed, >= 1e7 when Co and Omega change
+// (the paper's hinge; the smooth law of schema 2 is measured beside it).
 #include <splash/splash.hpp>
 
 #include <benchmark/benchmark.h>
@@ -35,6 +36,21 @@ void BM_BedBatch(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
 }
 BENCHMARK(BM_BedBatch)->Arg(1 << 10)->Arg(1 << 16)->Arg(1 << 20);
+
+// The smooth law of schema 2 (dem2d-moist): a logarithm, an exponential and a power per impact,
+// called from libm one impact at a time, where the paper's hinge vectorises.
+void BM_BedBatchSmoothLaw(benchmark::State& state) {
+  const std::size_t n = 1 << 16;
+  Impacts in(n);
+  const splash::Bed bed = splash::Model::builtin("dem2d-moist").with_range_policy(splash::RangePolicy::extrapolate).bed(20.0, 0.02);
+  for (auto _ : state) {
+    bed.ejecta(n, in.fr.data(), in.theta.data(), in.out.data());
+    benchmark::DoNotOptimize(in.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
+}
+BENCHMARK(BM_BedBatchSmoothLaw);
 
 void BM_BedScalar(benchmark::State& state) {
   const std::size_t n = 1 << 16;
