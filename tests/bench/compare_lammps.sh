@@ -21,10 +21,12 @@ for ((r = 1; r <= rounds; ++r)); do
   loop=$(grep -m1 "^Loop time" "$work/lammps.out" | awk '{print $4}')
   atoms=$(grep -m1 "^Loop time" "$work/lammps.out" | awk '{print $(NF-1)}')
   lammps_ns=$(awk -v t="$loop" -v n="$atoms" -v s=$steps 'BEGIN {printf "%.1f", t * 1e9 / (n * s)}')
-  ours=$(cd "$work" && SPLASH_LAMMPS_BED="$work/bed40.data" "$build_dir/tests/bench/bench_dem" \
-      --benchmark_filter='BM_Quiescent/1/' --benchmark_format=csv 2>/dev/null | grep '^"BM_Quiescent/1/')
-  ours_ns=$(echo "$ours" | awk -F, '{print $NF}' | tr -d '"' )
-  # the csv's last column is the ns_per_grain_step counter
+  csv=$(cd "$work" && SPLASH_LAMMPS_BED="$work/bed40.data" "$build_dir/tests/bench/bench_dem" \
+      --benchmark_filter='BM_Quiescent/1/' --benchmark_format=csv 2>/dev/null)
+  # The counter by its name in the csv's header (its columns follow the counters the benchmark sets).
+  ours_ns=$(echo "$csv" | awk -F, '/^name,/ {for (i = 1; i <= NF; ++i) {gsub(/"/, "", $i); if ($i == "ns_per_grain_step") c = i}}
+                                   /^"BM_Quiescent\/1\// && c {gsub(/"/, "", $c); print $c}')
+  [[ -n $ours_ns ]] || { echo "bench_dem printed no ns_per_grain_step counter" >&2; exit 1; }
   ratio=$(awk -v a="$lammps_ns" -v b="$ours_ns" 'BEGIN {printf "%.2f", a / b}')
   echo "round $r: LAMMPS ${lammps_ns} ns/grain-step ($atoms atoms), splash_dem ${ours_ns} ns/grain-step, ratio ${ratio}"
   ratios+=("$ratio")
