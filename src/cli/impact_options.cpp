@@ -16,18 +16,25 @@ RangePolicy parse_policy(const std::string& text) {
   throw Error("--range-policy '" + text + "': expected error, warn or extrapolate");
 }
 
+/// A flag's value list may not be empty: an empty --co would otherwise read as the flag left out (0).
+const CLI::Validator not_empty(
+    [](const std::string& text) { return text.empty() ? std::string("an empty value (give a number, a list or a sweep)") : std::string(); },
+    "", "not empty");
+
 }  // namespace
 
 void add_impact_options(CLI::App& command, ImpactOptions& options) {
-  command.add_option("--fr", options.fr, "Impact Froude number V/sqrt(g d), >= 0");
-  command.add_option("--theta", options.theta, "Impact angle from the horizontal, degrees, (0, 90]")->required();
-  command.add_option("--co", options.co, "Cohesion number 6 Gamma/(rho_p d^2 g), >= 0 (default 0)");
-  command.add_option("--omega", options.omega, "Liquid content, mass fraction in [0, 1): 0.01 is 1 % (default 0)");
-  command.add_option("--speed", options.speed, "SI: impact speed, m/s (instead of --fr; needs --diameter)");
+  command.add_option("--fr", options.fr, "Impact Froude number V/sqrt(g d), >= 0")->check(not_empty);
+  command.add_option("--theta", options.theta, "Impact angle from the horizontal, degrees, (0, 90]")->required()->check(not_empty);
+  command.add_option("--co", options.co, "Cohesion number 6 Gamma/(rho_p d^2 g), >= 0 (default 0)")->check(not_empty);
+  command.add_option("--omega", options.omega, "Liquid content, mass fraction in [0, 1): 0.01 is 1 % (default 0)")
+      ->check(not_empty);
+  command.add_option("--speed", options.speed, "SI: impact speed, m/s (instead of --fr; needs --diameter)")->check(not_empty);
   command.add_option("--diameter", options.diameter, "SI: mean grain diameter, m");
   command.add_option("--grain-density", options.grain_density, "SI: grain density, kg/m^3")->capture_default_str();
   command.add_option("--surface-tension", options.surface_tension,
-                     "SI: liquid surface tension, N/m (instead of --co; 0.072 for water)");
+                     "SI: liquid surface tension, N/m (instead of --co; 0.072 for water)")
+      ->check(not_empty);
   command.add_option("--gravity", options.gravity, "SI: gravitational acceleration, m/s^2")->capture_default_str();
   command.add_option("--model", options.model, "Built-in model name or path to a model file")->capture_default_str();
   command

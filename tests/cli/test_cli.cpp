@@ -153,6 +153,8 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"eval --fr 10:5:1 --theta 10", "STOP must be >= START"},
                     BadInput{"eval --fr 10:20 --theta 10", "a sweep is START:STOP:STEP"},
                     BadInput{"eval --fr 10:20:0 --theta 10", "the step must be > 0"},
+                    BadInput{"eval --fr 20 --theta 10 --co ''", "--co: an empty value"},
+                    BadInput{"eval --fr 20 --theta 10 --omega ''", "--omega: an empty value"},
                     BadInput{"eval --theta 10", "the impact needs --fr"},
                     BadInput{"eval --fr 10 --speed 2 --theta 10", "either --fr or --speed"},
                     BadInput{"eval --speed 2 --theta 10", "--speed needs --diameter"},
