@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -119,7 +121,18 @@ void add_sample_command(CLI::App& app) {
       "Example: splash sample -n 1000 --seed 7 --fr 40 --theta 12 --ejecta ejecta.csv > events.csv");
   add_impact_options(*sample, options->impact);
   sample->add_option("-n,--events", options->events, "Events per impact")->capture_default_str();
-  sample->add_option("--seed", options->seed, "Seed of the generator (xoshiro256**)")->capture_default_str();
+  // CLI11 reads "-1" into an unsigned seed as 2^64 - 1, and 2^64 as 2^64 - 1 too: a seed is a whole
+  // number in [0, 2^64), and anything else is refused.
+  sample->add_option("--seed", options->seed, "Seed of the generator (xoshiro256**), a whole number in [0, 2^64)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            std::uint64_t value = 0;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+            const bool whole = !text.empty() && error == std::errc() && end == text.data() + text.size();
+            return whole ? std::string() : "'" + text + "' is not a whole number in [0, 2^64)";
+          },
+          "", "seed"));
   sample->add_option("-o,--output", options->output, "Events CSV (default: standard output)");
   sample->add_option("--ejecta", options->ejecta, "Ejecta CSV, one row per ejected grain (default: not written)");
   sample->callback([options] { run_sample(*options); });

@@ -166,6 +166,8 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"eval --fr 10 --theta 10 --bogus", "bogus"},
                     BadInput{"frobnicate", "unknown command 'frobnicate' (commands: eval, models, sample, moments)"},
                     BadInput{"sample -n 0 --fr 20 --theta 10", "-n 0: the number of events must be >= 1"},
+                    BadInput{"sample -n 1 --seed -1 --fr 20 --theta 10", "--seed: '-1' is not a whole number in [0, 2^64)"},
+                    BadInput{"sample -n 1 --seed 18446744073709551616 --fr 20 --theta 10", "is not a whole number in [0, 2^64)"},
                     BadInput{"sample --fr 20 --theta 10 --model beladjine2007", "gives means only"},
                     BadInput{"moments --fr-distribution gamma:3 --theta 10", "unknown family 'gamma'"},
                     BadInput{"moments --fr-distribution lognormal:3 --theta 10", "takes 2 parameters"},
