@@ -1,8 +1,9 @@
 // The paper's Section IV fitted to impacts on wet beds: per bed, the ejecta line at one angle (Fr_c and
 // N0, Eq. 10); per series (beds varying in Co at one Omega, or in Omega at one Co), the broken power
-// laws of Eqs. 13-14 and 20-21; and the combined law, Eqs. 22-24 as the runtime library evaluates them,
-// fitted to every impact at once. The rebound (Eqs. 8-9) is fitted over every rebound: the paper finds
-// it does not depend on the cohesion (Fig. 4), and the report shows whether ours does.
+// laws of Eqs. 13-14 and 20-21; and the combined law (Eqs. 22-24 or their smooth form, WetLaw) as the
+// runtime library evaluates it, fitted to every impact at once, with its covariance and the packings'
+// spread. The rebound (Eqs. 8-9) is fitted over every rebound: the paper finds it does not depend on
+// the cohesion (Fig. 4), and the report shows whether ours does.
 #ifndef FIT_COHESIVE_FIT_HPP
 #define FIT_COHESIVE_FIT_HPP
 

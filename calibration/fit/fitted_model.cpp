@@ -18,17 +18,11 @@ namespace {
 using splash::detail::ModelContents;
 using splash::detail::ProvenanceEntry;
 
-/// Six significant digits: far finer than any fitted value's standard error, and short to read.
-double rounded(double x) {
+/// Six significant digits: far finer than any fitted value's standard error, and short to read. A
+/// covariance keeps ten: six could round a correlation near 1 beyond it, which the model file refuses.
+double rounded(double x, int digits = 6) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return std::strtod(buf, nullptr);
-}
-
-/// Ten for a covariance: six could round a correlation near 1 beyond it, which the model file refuses.
-double rounded_covariance(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
   return std::strtod(buf, nullptr);
 }
 
@@ -142,7 +136,7 @@ void add_cohesion(ModelContents& m, Contents& c, const CohesiveFit& f) {
   band.packings = static_cast<std::int64_t>(f.packings);
   band.coordinates = f.coordinates;
   for (Eigen::Index i = 0; i < f.covariance.rows(); ++i) {
-    for (Eigen::Index j = 0; j < f.covariance.cols(); ++j) band.covariance.push_back(rounded_covariance(0.5 * (f.covariance(i, j) + f.covariance(j, i))));
+    for (Eigen::Index j = 0; j < f.covariance.cols(); ++j) band.covariance.push_back(rounded(0.5 * (f.covariance(i, j) + f.covariance(j, i)), 10));
   }
   band.n_ej_spread_relative = rounded(f.spread.n_ej_relative);
   band.n_ej_spread_poisson = rounded(f.spread.n_ej_poisson);

@@ -38,8 +38,9 @@ splash::detail::ModelContents dry_model(const std::string& name, const DryFit& f
                                         const FittedRun& run, const std::string& date,
                                         const CrossValidation* validation = nullptr);
 
-/// The model of a wet-bed fit of the results of `runs` (the combined law of Eqs. 22-24; parameters
-/// the campaigns could not constrain are the paper's, and [source.fit] says which).
+/// The model of a wet-bed fit of the results of `runs` (the combined law in the fit's form, schema 2
+/// and its [uncertainty.band] included; parameters the campaigns could not constrain are the paper's,
+/// and [source.fit] says which).
 splash::detail::ModelContents moist_model(const std::string& name, const CohesiveFit& fit, const EventFit* events,
                                           const std::vector<FittedRun>& runs, const std::string& date,
                                           const CrossValidation* validation = nullptr);

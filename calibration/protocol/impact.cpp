@@ -58,16 +58,16 @@ dem::World start_impact(const dem::World& bed, const ImpactSpec& spec) {
 }
 
 ImpactObserver::ImpactObserver(const dem::World& start, const ImpactSpec& spec, const MeasureSpec& m)
-    : m_(m), levels_(start.size() - 1) {
+    : m_(m), tracks_(start.size() - 1) {
   g_ = start.parameters().gravity;
   r_ = 0.5 * spec.diameter;
   v_in_ = spec.fr * std::sqrt(g_);
   v_in_z_ = v_in_ * std::sin(spec.theta_deg * pi / 180.0);
   // The box and the bed before the impact (the impactor, the last grain, is not part of it).
-  const std::size_t n_bed = levels_.size();
+  const std::size_t n_bed = tracks_.size();
   for (std::size_t i = 0; i < n_bed; ++i) {
     const dem::Grain gr = start.grain(i);
-    Track& tr = levels_[i];
+    Track& tr = tracks_[i];
     tr.fixed = gr.fixed;
     tr.level = m.reference == EjectionReference::grain || gr.fixed ? gr.z : surface_at(start, gr.x, n_bed);
     if (gr.fixed) {
@@ -81,7 +81,7 @@ ImpactObserver::ImpactObserver(const dem::World& start, const ImpactSpec& spec, 
 }
 
 bool ImpactObserver::observe_frame(double t) {
-  const std::size_t n_bed = levels_.size();
+  const std::size_t n_bed = tracks_.size();
   // The impactor: its rebound velocity is the one it had when it last lost contact. It is decided
   // once rebounded, or while trapped (in contact, unable to rise clear even with all its energy).
   bool impactor_decided = rebounded_;
@@ -108,7 +108,7 @@ bool ImpactObserver::observe_frame(double t) {
   // Bed grains: count ejecta, and see whether every grain's fate is fixed.
   bool all_decided = impactor_decided;
   for (std::size_t i = 0; i < n_bed; ++i) {
-    Track& tr = levels_[i];
+    Track& tr = tracks_[i];
     if (tr.counted || tr.fixed) continue;
     const GrainState& gi = frame_[i];
     if (!gi.touching && tr.touching) {

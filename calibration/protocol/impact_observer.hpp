@@ -33,7 +33,7 @@ class ImpactObserver {
   /// last); true once the outcome is fixed.
   template <class State>
   bool observe(double t, const State& state) {
-    frame_.resize(levels_.size() + 1);
+    frame_.resize(tracks_.size() + 1);
     for (std::size_t i = 0; i < frame_.size(); ++i) frame_[i] = state(i);
     return observe_frame(t);
   }
@@ -54,7 +54,7 @@ class ImpactObserver {
   MeasureSpec m_;
   double g_ = 1.0, r_ = 0.5, v_in_ = 0.0, v_in_z_ = 0.0;
   double box_x0_ = 1e300, box_x1_ = -1e300, floor_ = 1e300, top_ = -1e300;
-  std::vector<Track> levels_;
+  std::vector<Track> tracks_;
   std::vector<GrainState> frame_;
   bool rebounded_ = false, impactor_touched_ = false;
   double out_vx_ = 0.0, out_vz_ = 0.0;

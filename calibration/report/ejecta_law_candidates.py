@@ -164,7 +164,6 @@ def packing_spread(impacts):
         if len(members) < 2:
             continue
         means = per.mean[members]
-        k = len(members)
         between += means.var(ddof=1) - np.mean(per.se[members] ** 2)
         scale += means.mean() ** 2
     return math.sqrt(max(0.0, between / scale)) if scale > 0 else 0.0

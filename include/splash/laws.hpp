@@ -107,17 +107,22 @@ SPLASH_API double ejecta_slope_cohesionless(const EjectaLaw& law, double e);
 SPLASH_API double ejecta_mean_linear(double n0, double fr, double fr_c);
 
 /// Eq. 10 with the law's onset: the hinge of ejecta_mean_linear for onset_width = 0, else its smooth
-/// onset (EjectaLaw). n0 >= 0 is the slope far above the threshold fr_c >= 0 (at the impact's angle).
+/// onset (EjectaLaw), in grains per impact. n0 >= 0 is the slope far above the threshold fr_c >= 0 (at
+/// the impact's angle), fr >= 0. Throws Error naming the argument for a negative or non-finite n0, Fr
+/// or Fr_c, or a law whose onset_width or threshold_angle_exponent is negative or non-finite.
 SPLASH_API double ejecta_mean(const EjectaLaw& law, double n0, double fr, double fr_c);
 
 /// The threshold at an impact of mean restitution e in [0, 1]: fr_c (1 - e^2)^-gamma (EjectaLaw);
-/// fr_c itself for gamma = 0, +infinity at e = 1 with gamma > 0 (no energy left in the bed).
+/// fr_c itself for gamma = 0, +infinity at e = 1 with gamma > 0 (no energy left in the bed). Throws
+/// Error naming the argument for e outside [0, 1], a negative or non-finite fr_c, or a law whose onset
+/// terms are negative or non-finite.
 SPLASH_API double threshold_at_restitution(const EjectaLaw& law, double fr_c, double e);
 
 /// Eq. 24 (= Eq. 30 with the paper's exponents): Co_c(Omega) = Co_c0 (Omega/Omega0)^(-delta_frc/beta_frc),
 /// the cohesion number above which Fr_c rises; +infinity at Omega = 0. With beta_frc = 0 (a threshold
 /// that does not rise with Co) the break is N0's, delta_n0/beta_n0; with beta_n0 = 0 too, +infinity.
-/// An effective gravity departs from the cohesionless law at any Co > 0: 0.
+/// An effective gravity departs from the cohesionless law at any Co > 0: 0. For the smooth power laws
+/// it is the same Co_c(Omega), where the threshold's factor is 2 rather than where it leaves 1.
 SPLASH_API double critical_cohesion_number(const CohesionLaw& law, double omega);
 
 /// Eqs. 22-23 (or their smooth form) as factors on the cohesionless Fr_c0 and N0^(0).

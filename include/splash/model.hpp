@@ -79,7 +79,8 @@ struct EjectaMean {
 ///     average over many realisations, or to judge whether two models differ.
 ///   - the bed band: where one bed realisation's mean may lie (the mean band and the packings' spread
 ///     together). The band to set against one DEM bed, one wind-tunnel sample, one small patch.
-/// A wide mean band outside the calibrated range is the model saying it extrapolates.
+/// A wide mean band outside the calibrated range is the model saying it extrapolates. Units: N_ej in
+/// grains per impact, e and e_z dimensionless (ratios of speeds); every sd >= 0.
 struct UncertaintyBands {
   double n_ej = 0.0, e = 0.0, e_z = 0.0;                    ///< the means (Model::ejecta, Model::rebound)
   double n_ej_mean_sd = 0.0, e_mean_sd = 0.0, e_z_mean_sd = 0.0;  ///< the mean band

@@ -24,13 +24,15 @@ Means means_of(const detail::LawSet& laws, double fr, double theta, double co, d
   return {ej.n_ej, detail::restitution(laws.rebound, s), detail::vertical_restitution(laws.rebound, s)};
 }
 
-/// The means with coordinate `c` moved by `step` (in its own scale: the logarithm's, or the value's).
-Means means_moved(const detail::ModelData& data, const std::string& c, double step, double fr, double theta, double co,
+/// The means with the coordinate at `c` moved by `step` in its own scale (the logarithm's, or the
+/// value's), then put back.
+Means means_moved(detail::LawSet& laws, const detail::BandCoordinate& c, double step, double fr, double theta, double co,
                   double omega) {
-  detail::LawSet laws{data.rebound, data.ejecta, data.cohesion};
-  const detail::BandCoordinate at = detail::band_coordinate(laws, c);
-  *at.field = at.logarithm ? *at.field * std::exp(step) : *at.field + step;
-  return means_of(laws, fr, theta, co, omega);
+  const double value = *c.field;
+  *c.field = c.logarithm ? value * std::exp(step) : value + step;
+  const Means out = means_of(laws, fr, theta, co, omega);
+  *c.field = value;
+  return out;
 }
 
 }  // namespace
@@ -51,12 +53,14 @@ UncertaintyBands Model::uncertainty_bands(double fr, double theta, double co, do
   // d(means)/d(coordinate) by central differences, a thousandth of the coordinate's own sd wide: well
   // inside the range over which the laws are linear in it (a hinge's kink is averaged over).
   std::vector<Means> gradient(n, Means{0.0, 0.0, 0.0});
+  detail::LawSet laws{data.rebound, data.ejecta, data.cohesion};  // one copy, each coordinate moved and put back
   for (std::size_t i = 0; i < n; ++i) {
     const double sd = std::sqrt(band.covariance[i * n + i]);
     if (!(sd > 0.0)) continue;
     const double h = 1e-3 * sd;
-    const Means up = means_moved(data, band.coordinates[i], h, fr, theta, co, omega);
-    const Means down = means_moved(data, band.coordinates[i], -h, fr, theta, co, omega);
+    const detail::BandCoordinate c = detail::band_coordinate(laws, band.coordinates[i]);  // the reader checked it
+    const Means up = means_moved(laws, c, h, fr, theta, co, omega);
+    const Means down = means_moved(laws, c, -h, fr, theta, co, omega);
     for (int q = 0; q < 3; ++q) gradient[i][q] = (up[q] - down[q]) / (2.0 * h);
   }
   Means parameter_variance{0.0, 0.0, 0.0};
