@@ -1,6 +1,8 @@
 #include "world.hpp"
 
 #include "contact.hpp"
+#include "integration.hpp"
+#include "pair_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +84,7 @@ std::size_t World::add_grain(const Grain& g) {
   mass_.push_back(m);
   inv_mass_.push_back(g.fixed ? 0.0 : 1.0 / m);
   inv_inertia_.push_back(g.fixed ? 0.0 : 1.0 / (0.4 * m * r * r));  // sphere: I = m d^2 / 10
+  gravity_.push_back(g.fixed ? 0.0 : params_.gravity);               // walls feel no gravity
   x_built_.push_back(g.x);
   z_built_.push_back(g.z);
   rebuild_needed_ = true;
@@ -112,11 +115,11 @@ void World::restore_bridges(const std::vector<std::pair<std::size_t, std::size_t
     bool found = false;
     if (i < j && j < size()) {
       for (std::int32_t k = list_.start[i]; k < list_.start[i + 1]; ++k) {
-        Pair& p = list_.entries[static_cast<std::size_t>(k)];
-        if (static_cast<std::size_t>(p.j) != j) continue;
-        const double gap = std::hypot(x_[j] - x_[i], z_[j] - z_[i]) - p.sum_r;
+        const auto e = static_cast<std::size_t>(k);
+        if (static_cast<std::size_t>(list_.j[e]) != j) continue;
+        const double gap = std::hypot(x_[j] - x_[i], z_[j] - z_[i]) - list_.sum_r[e];
         found = gap <= rupture_;
-        p.bonded = found ? 1 : 0;
+        list_.bonded[e] = found ? 1 : 0;
       }
     }
     if (!found) {
@@ -142,11 +145,29 @@ std::vector<Grain> World::grains() const {
 
 // ---- neighbour list ---------------------------------------------------------------------------------
 
+void World::NeighbourList::clear() {
+  start.clear();
+  for (auto* v : {&i, &j}) v->clear();
+  for (auto* v : {&bonded, &in_reach}) v->clear();
+  for (auto* v : {&sum_r, &gamma_n, &f_max, &d_star, &overlap_limit, &nx, &nz, &overlap}) v->clear();
+}
+
+void World::NeighbourList::append(std::int32_t row, const PairConstants& pair, std::uint8_t bond) {
+  i.push_back(row);
+  j.push_back(pair.j);
+  bonded.push_back(bond);
+  sum_r.push_back(pair.sum_r);
+  gamma_n.push_back(pair.gamma_n);
+  f_max.push_back(pair.f_max);
+  d_star.push_back(pair.d_star);
+  overlap_limit.push_back(pair.overlap_limit);
+}
+
 void World::rebuild() {
   const std::size_t n = size();
   std::swap(list_, old_list_);
+  list_.clear();
   list_.start.assign(n + 1, 0);
-  list_.entries.clear();
   if (n == 0) return;
 
   double max_r = 0.0, x0 = x_[0], x1 = x_[0], z0 = z_[0], z1 = z_[0];
@@ -184,7 +205,8 @@ void World::rebuild() {
   const double extra = cutoff_extra();
   const double gamma_s = params_.surface_tension;
   for (std::size_t i = 0; i < n; ++i) {
-    list_.start[i] = static_cast<std::int32_t>(list_.entries.size());
+    list_.start[i] = static_cast<std::int32_t>(list_.size());
+    row_.clear();
     const std::int32_t cx = cell_of_[i] % nx;
     const std::int32_t cz = cell_of_[i] / nx;
     for (std::int32_t dz = -1; dz <= 1; ++dz) {
@@ -206,24 +228,27 @@ void World::rebuild() {
                                                      : mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
           const double di = 2.0 * radius_[i], dj = 2.0 * radius_[j];
           const double d_star = 2.0 * di * dj / (di + dj);
-          list_.entries.push_back({static_cast<std::int32_t>(j), 0, sum_r, pair_damping(zeta_, m_eff, params_.k_n),
-                                   pi * d_star * gamma_s, d_star, params_.max_overlap * std::min(di, dj)});
+          row_.push_back({static_cast<std::int32_t>(j), sum_r, pair_damping(zeta_, m_eff, params_.k_n),
+                          pi * d_star * gamma_s, d_star, params_.max_overlap * std::min(di, dj)});
         }
       }
     }
     // Rows sorted by partner, so that bridge states carry over from the previous list by a merge.
-    const auto row = list_.entries.begin() + list_.start[i];
-    std::sort(row, list_.entries.end(), [](const Pair& a, const Pair& b) { return a.j < b.j; });
+    std::sort(row_.begin(), row_.end(), [](const PairConstants& a, const PairConstants& b) { return a.j < b.j; });
+    std::int32_t old = 0, old_end = 0;
     if (i + 1 < old_list_.start.size()) {
-      auto old = old_list_.entries.begin() + old_list_.start[i];
-      const auto old_end = old_list_.entries.begin() + old_list_.start[i + 1];
-      for (auto it = row; it != list_.entries.end() && old != old_end; ++it) {
-        while (old != old_end && old->j < it->j) ++old;
-        if (old != old_end && old->j == it->j) it->bonded = old->bonded;
-      }
+      old = old_list_.start[i];
+      old_end = old_list_.start[i + 1];
+    }
+    for (const PairConstants& pair : row_) {
+      while (old != old_end && old_list_.j[static_cast<std::size_t>(old)] < pair.j) ++old;
+      const bool kept = old != old_end && old_list_.j[static_cast<std::size_t>(old)] == pair.j;
+      list_.append(static_cast<std::int32_t>(i), pair, kept ? old_list_.bonded[static_cast<std::size_t>(old)] : 0);
     }
   }
-  list_.start[n] = static_cast<std::int32_t>(list_.entries.size());
+  list_.start[n] = static_cast<std::int32_t>(list_.size());
+  for (auto* v : {&list_.nx, &list_.nz, &list_.overlap}) v->resize(list_.size());
+  list_.in_reach.resize(list_.size());
   for (std::size_t i = 0; i < n; ++i) {
     x_built_[i] = x_[i];
     z_built_[i] = z_[i];
@@ -235,10 +260,45 @@ void World::rebuild() {
 // ---- forces -----------------------------------------------------------------------------------------
 
 void World::compute_forces() {
+  PairGeometryPass geometry{};
+  geometry.x = x_.data();
+  geometry.z = z_.data();
+  geometry.count = list_.size();
+  geometry.i = list_.i.data();
+  geometry.j = list_.j.data();
+  geometry.sum_r = list_.sum_r.data();
+  geometry.bonded = list_.bonded.data();
+  geometry.rupture = rupture_;
+  geometry.nx = list_.nx.data();
+  geometry.nz = list_.nz.data();
+  geometry.overlap = list_.overlap.data();
+  geometry.in_reach = list_.in_reach.data();
+  compute_pair_geometry(geometry);
+
+  // Raw pointers: the stores of bridge states (bytes, which may alias anything) would otherwise make
+  // the compiler reload every array's address after each one.
   const std::size_t n = size();
-  std::fill(fx_.begin(), fx_.end(), 0.0);
-  std::fill(fz_.begin(), fz_.end(), 0.0);
-  std::fill(tq_.begin(), tq_.end(), 0.0);
+  const double* __restrict vx = vx_.data();
+  const double* __restrict vz = vz_.data();
+  const double* __restrict w = w_.data();
+  const double* __restrict radius = radius_.data();
+  double* __restrict fx_sum = fx_.data();
+  double* __restrict fz_sum = fz_.data();
+  double* __restrict tq_sum = tq_.data();
+  const std::int32_t* __restrict start = list_.start.data();
+  const std::int32_t* __restrict partner = list_.j.data();
+  const std::uint8_t* __restrict in_reach = list_.in_reach.data();
+  std::uint8_t* __restrict bonded = list_.bonded.data();
+  const double* __restrict normal_x = list_.nx.data();
+  const double* __restrict normal_z = list_.nz.data();
+  const double* __restrict overlaps = list_.overlap.data();
+  const double* __restrict gamma_ns = list_.gamma_n.data();
+  const double* __restrict f_maxs = list_.f_max.data();
+  const double* __restrict d_stars = list_.d_star.data();
+  const double* __restrict limits = list_.overlap_limit.data();
+  std::fill(fx_sum, fx_sum + n, 0.0);
+  std::fill(fz_sum, fz_sum + n, 0.0);
+  std::fill(tq_sum, tq_sum + n, 0.0);
   const double k_n = params_.k_n, mu = params_.mu, gt_ratio = params_.gamma_t_ratio;
   const double v_l = params_.bridge_volume, rupture = rupture_;
   const bool capillary = params_.surface_tension > 0.0;
@@ -248,54 +308,47 @@ void World::compute_forces() {
   double worst_overlap = 0.0;
 
   for (std::size_t i = 0; i < n; ++i) {
-    const double xi = x_[i], zi = z_[i], vxi = vx_[i], vzi = vz_[i], ri = radius_[i], wri = w_[i] * ri;
+    const double vxi = vx[i], vzi = vz[i], ri = radius[i], wri = w[i] * ri;
     double fxi = 0.0, fzi = 0.0, tqi = 0.0;
-    for (std::int32_t k = list_.start[i]; k < list_.start[i + 1]; ++k) {
-      Pair& p = list_.entries[static_cast<std::size_t>(k)];
-      const auto j = static_cast<std::size_t>(p.j);
-      const double dx = x_[j] - xi, dz = z_[j] - zi;
-      const double r2 = dx * dx + dz * dz;
-      const double reach = p.bonded ? p.sum_r + rupture : p.sum_r;
-      if (r2 >= reach * reach) {
-        p.bonded = 0;  // a bridge stretched past its rupture distance breaks (Eq. 5)
+    for (auto k = static_cast<std::size_t>(start[i]); k < static_cast<std::size_t>(start[i + 1]); ++k) {
+      if (!in_reach[k]) {
+        bonded[k] = 0;  // a bridge stretched past its rupture distance breaks (Eq. 5)
         continue;
       }
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const double nx = dx * inv_r, nz = dz * inv_r;
-      const double overlap = p.sum_r - r;
+      const auto j = static_cast<std::size_t>(partner[k]);
+      const double nx = normal_x[k], nz = normal_z[k], overlap = overlaps[k];
       double f_normal = 0.0;  // on j along n: > 0 pushes apart
       double f_tangent = 0.0; // on j along t
       if (overlap > 0.0) {
-        const double dvx = vx_[j] - vxi, dvz = vz_[j] - vzi;
+        const double dvx = vx[j] - vxi, dvz = vz[j] - vzi;
         const double v_n = dvx * nx + dvz * nz;
-        const double v_t = -dvx * nz + dvz * nx - (wri + w_[j] * radius_[j]);
-        const double f_n = normal_force(k_n, p.gamma_n, overlap, v_n);
-        f_tangent = tangential_force(gt_ratio * p.gamma_n, mu, f_n, v_t);
+        const double v_t = -dvx * nz + dvz * nx - (wri + w[j] * radius[j]);
+        const double f_n = normal_force(k_n, gamma_ns[k], overlap, v_n);
+        f_tangent = tangential_force(gt_ratio * gamma_ns[k], mu, f_n, v_t);
         f_normal = f_n;
-        if (forming) p.bonded = 1;
-        if (overlap > p.overlap_limit && overlap - p.overlap_limit > worst) {
-          worst = overlap - p.overlap_limit;
+        if (forming) bonded[k] = 1;
+        if (overlap - limits[k] > worst) {  // beyond the bound, and the worst so far
+          worst = overlap - limits[k];
           worst_i = i;
           worst_j = j;
           worst_overlap = overlap;
         }
       }
-      if (p.bonded && capillary) f_normal -= capillary_force(p.f_max, v_l, p.d_star, rupture, -overlap);
+      if (bonded[k] && capillary) f_normal -= capillary_force(f_maxs[k], v_l, d_stars[k], rupture, -overlap);
       // On j: f_normal n + f_tangent t, with t = (-nz, nx); i gets the opposite. Both torques are
       // -r f_tangent (contact.hpp conventions).
       const double fx = f_normal * nx - f_tangent * nz;
       const double fz = f_normal * nz + f_tangent * nx;
-      fx_[j] += fx;
-      fz_[j] += fz;
-      tq_[j] -= radius_[j] * f_tangent;
+      fx_sum[j] += fx;
+      fz_sum[j] += fz;
+      tq_sum[j] -= radius[j] * f_tangent;
       fxi -= fx;
       fzi -= fz;
       tqi -= ri * f_tangent;
     }
-    fx_[i] += fxi;
-    fz_[i] += fzi;
-    tq_[i] += tqi;
+    fx_sum[i] += fxi;
+    fz_sum[i] += fzi;
+    tq_sum[i] += tqi;
   }
   if (worst > 0.0) {
     throw Error("step " + std::to_string(steps_) + ": grains " + std::to_string(worst_i) + " and " +
@@ -327,32 +380,19 @@ void World::step() {
   }
   const double dt = params_.dt;
   const double trigger = 0.25 * params_.skin * params_.skin;  // rebuild once a grain moved skin/2
-  double moved = 0.0;
-  double sum = 0.0;  // NaN or infinity anywhere makes it non-finite
   half_kick();
-  for (std::size_t i = 0; i < n; ++i) {
-    x_[i] += dt * vx_[i];
-    z_[i] += dt * vz_[i];
-    const double ddx = x_[i] - x_built_[i], ddz = z_[i] - z_built_[i];
-    moved = std::max(moved, ddx * ddx + ddz * ddz);
-    sum += x_[i] + z_[i] + w_[i];
-  }
+  const DriftCheck check = drift(n, dt, trigger, vx_.data(), vz_.data(), w_.data(), x_built_.data(), z_built_.data(),
+                                 x_.data(), z_.data());
   ++steps_;
-  if (!std::isfinite(sum) || !std::isfinite(moved)) check_state();
-  if (moved > trigger) rebuild();
+  if (check.broken) check_state();
+  if (check.moved_far) rebuild();
   compute_forces();
   half_kick();
 }
 
 void World::half_kick() {
-  const double half = 0.5 * params_.dt, g = params_.gravity;
-  for (std::size_t i = 0; i < size(); ++i) {
-    const double im = inv_mass_[i];
-    const double mobile = im > 0.0 ? 1.0 : 0.0;  // walls feel no gravity
-    vx_[i] += half * fx_[i] * im;
-    vz_[i] += half * (fz_[i] * im - g * mobile);
-    w_[i] += half * tq_[i] * inv_inertia_[i];
-  }
+  dem::half_kick(size(), 0.5 * params_.dt, fx_.data(), fz_.data(), tq_.data(), inv_mass_.data(), inv_inertia_.data(),
+                 gravity_.data(), vx_.data(), vz_.data(), w_.data());
 }
 
 void World::run(std::int64_t n) {
@@ -385,25 +425,22 @@ double World::potential_energy() const {
 template <typename Predicate>
 std::vector<std::pair<std::size_t, std::size_t>> World::pairs_where(Predicate keep) const {
   std::vector<std::pair<std::size_t, std::size_t>> out;
-  for (std::size_t i = 0; i + 1 < list_.start.size(); ++i) {
-    for (std::int32_t k = list_.start[i]; k < list_.start[i + 1]; ++k) {
-      const Pair& p = list_.entries[static_cast<std::size_t>(k)];
-      if (keep(i, p)) out.emplace_back(i, static_cast<std::size_t>(p.j));
-    }
+  for (std::size_t k = 0; k < list_.size(); ++k) {
+    if (keep(k)) out.emplace_back(static_cast<std::size_t>(list_.i[k]), static_cast<std::size_t>(list_.j[k]));
   }
   return out;
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> World::contacts() const {
-  return pairs_where([this](std::size_t i, const Pair& p) {
-    const auto j = static_cast<std::size_t>(p.j);
+  return pairs_where([this](std::size_t k) {
+    const auto i = static_cast<std::size_t>(list_.i[k]), j = static_cast<std::size_t>(list_.j[k]);
     const double dx = x_[j] - x_[i], dz = z_[j] - z_[i];
-    return dx * dx + dz * dz < p.sum_r * p.sum_r;
+    return dx * dx + dz * dz < list_.sum_r[k] * list_.sum_r[k];
   });
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> World::bridges() const {
-  return pairs_where([](std::size_t, const Pair& p) { return p.bonded != 0; });
+  return pairs_where([this](std::size_t k) { return list_.bonded[k] != 0; });
 }
 
 }  // namespace dem

@@ -93,18 +93,27 @@ class World {
   std::int64_t rebuild_count() const noexcept { return rebuilds_; }
 
  private:
-  struct Pair {
+  /// The constants of a pair, computed at a rebuild.
+  struct PairConstants {
     std::int32_t j;
-    std::uint8_t bonded;
     double sum_r;          ///< r_i + r_j
     double gamma_n;        ///< dashpot of this pair
     double f_max;          ///< pi d* Gamma
     double d_star;         ///< 2 d_i d_j / (d_i + d_j)
     double overlap_limit;  ///< max_overlap * min(d_i, d_j)
   };
+  /// Half neighbour list, structure of arrays (the geometry pass vectorises over it,
+  /// pair_geometry.hpp): an entry per pair i < j within the cut-off at the last rebuild, sorted by i
+  /// then j; row i is entries [start[i], start[i+1]). bonded is the bridge state; nx, nz, overlap and
+  /// in_reach the geometry pass's outputs.
   struct NeighbourList {
-    std::vector<std::int32_t> start;  ///< row i is entries[start[i], start[i+1])
-    std::vector<Pair> entries;
+    std::vector<std::int32_t> start, i, j;
+    std::vector<std::uint8_t> bonded, in_reach;
+    std::vector<double> sum_r, gamma_n, f_max, d_star, overlap_limit;
+    std::vector<double> nx, nz, overlap;
+    std::size_t size() const noexcept { return j.size(); }
+    void clear();
+    void append(std::int32_t row, const PairConstants& pair, std::uint8_t bond);
   };
 
   void validate() const;
@@ -114,7 +123,7 @@ class World {
   void half_kick();
   void check_state() const;
   double cutoff_extra() const;
-  /// Pairs (i < j) of the neighbour list for which keep(i, entry) holds.
+  /// Pairs (i < j) of the neighbour list whose entry k satisfies keep(k).
   template <typename Predicate>
   std::vector<std::pair<std::size_t, std::size_t>> pairs_where(Predicate keep) const;
 
@@ -129,9 +138,11 @@ class World {
   // Grain state, structure of arrays.
   std::vector<double> x_, z_, vx_, vz_, w_, fx_, fz_, tq_;
   std::vector<double> radius_, mass_, inv_mass_, inv_inertia_;
+  std::vector<double> gravity_;  ///< g, or 0 for a wall
   std::vector<double> x_built_, z_built_;  ///< positions at the last rebuild
 
   NeighbourList list_, old_list_;
+  std::vector<PairConstants> row_;  ///< one row's pairs while a rebuild sorts them
   // Cell grid scratch, reused across rebuilds.
   std::vector<std::int32_t> cell_of_, cell_start_, cell_cursor_, cell_items_;
 };
