@@ -1,5 +1,7 @@
 #include "runner.hpp"
 
+#include "progress.hpp"
+
 #include "protocol/packing_file.hpp"
 #include "common/files.hpp"
 #include "common/random.hpp"
@@ -7,6 +9,7 @@
 
 #include <splash/version.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -16,6 +19,7 @@
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -270,6 +274,12 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
     for (const auto& t : pending) {
       if (!beds[t.bed]) beds[t.bed].emplace(protocol::load_world(obtain_packing(spec, t.bed, options.log)));
     }
+    // A shuffled order (progress.hpp): an impact's outcome depends only on its own seed and a copy of
+    // its bed, and the finished files are sorted by id, so the order changes no result.
+    std::shuffle(pending.begin(), pending.end(), std::mt19937_64(0x5eedULL));
+    std::vector<double> costs;
+    for (const auto& t : pending) costs.push_back(expected_impact_cost(beds[t.bed]->size(), beds[t.bed]->parameters().dt));
+    Progress progress(costs);
 
     std::FILE* impacts = std::fopen(impacts_path.c_str(), "ab");
     std::FILE* ejecta = std::fopen(ejecta_path.c_str(), "ab");
@@ -324,18 +334,18 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
           return;
         }
         const std::int64_t n = ++finished;
+        progress.finished(costs[k]);
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last_report).count() >= options.progress_every) {
           last_report = now;
           const double elapsed = std::chrono::duration<double>(now - run_started).count();
           const double rate = static_cast<double>(n) / elapsed;
-          const auto left = static_cast<double>(static_cast<std::int64_t>(pending.size()) - n);
           char line[200];
           std::snprintf(line, sizeof line, "%s: %lld/%lld impacts (%.1f %%), %.2f impacts/s, about %s left",
                         spec.name.c_str(), static_cast<long long>(summary.done_before + n),
                         static_cast<long long>(summary.total),
                         100.0 * static_cast<double>(summary.done_before + n) / static_cast<double>(summary.total), rate,
-                        duration_text(left / rate).c_str());
+                        duration_text(progress.seconds_left(elapsed)).c_str());
           log(line);
         }
       }

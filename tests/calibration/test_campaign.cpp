@@ -1,5 +1,6 @@
 // Campaigns end to end on a tiny bed: the campaign file's errors, the plan, a complete run, identical
 // results after an interruption (clean or torn) and with one or two threads.
+#include "campaign/progress.hpp"
 #include "campaign/runner.hpp"
 
 #include <gtest/gtest.h>
@@ -11,10 +12,12 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -267,10 +270,15 @@ TEST(CampaignRun, InterruptedAndResumedGivesTheSameFiles) {
   const auto s1 = run(parts.string(), first);
   EXPECT_FALSE(s1.complete);
   EXPECT_EQ(s1.done_now, 5);
-  // As if killed mid-write: a torn impact row and ejecta rows of an impact whose row never came.
+  // As if killed mid-write: a torn impact row and ejecta rows of an impact whose row never came (one
+  // not yet run: the order is shuffled).
+  std::set<std::int64_t> done;
+  for (const auto& r : results::read_results(parts.string())) done.insert(r.id);
+  std::int64_t orphan = 0;
+  while (done.count(orphan)) ++orphan;
   {
-    std::ofstream(parts / "ejecta.csv", std::ios::app) << "11,3,0.5,2.5,2.5,80,0.1\n";
-    std::ofstream(parts / "impacts.csv", std::ios::app) << "11,40,90,0,0,6.1,123,1,0.2";
+    std::ofstream(parts / "ejecta.csv", std::ios::app) << orphan << ",3,0.5,2.5,2.5,80,0.1\n";
+    std::ofstream(parts / "impacts.csv", std::ios::app) << orphan << ",40,90,0,0,6.1,123,1,0.2";
   }
   campaign::RunOptions again;
   again.resume = true;
@@ -280,6 +288,33 @@ TEST(CampaignRun, InterruptedAndResumedGivesTheSameFiles) {
   EXPECT_EQ(s2.done_now, 7);
   EXPECT_EQ(slurp(parts / "impacts.csv"), slurp(whole / "impacts.csv"));
   EXPECT_EQ(slurp(parts / "ejecta.csv"), slurp(whole / "ejecta.csv"));
+}
+
+TEST(CampaignRun, TakesImpactsInAShuffledOrder) {
+  // The time left (progress.hpp) rests on the impacts done being a fair sample of those left; in plan
+  // order the first would all be the cheap Fr = 20 ones.
+  const fs::path folder = fresh_folder("shuffled");
+  campaign::RunOptions first;
+  first.max_new = 4;
+  first.threads = 1;
+  run(folder.string(), first);
+  std::set<std::int64_t> ids;
+  for (const auto& r : results::read_results(folder.string())) ids.insert(r.id);
+  ASSERT_EQ(ids.size(), 4u);
+  EXPECT_NE(ids, (std::set<std::int64_t>{0, 1, 2, 3}));
+}
+
+TEST(CampaignProgress, TimeLeftWeighsEachImpactByItsBedsCost) {
+  // Two impacts on a bed stepped at dt = 1e-4 and two on a stiff bed at 5e-5, 1,000 grains each: an
+  // impact on the stiff bed takes twice the steps.
+  const double soft = campaign::expected_impact_cost(1000, 1e-4), stiff = campaign::expected_impact_cost(1000, 5e-5);
+  EXPECT_DOUBLE_EQ(stiff, 2.0 * soft);
+  campaign::Progress progress({soft, soft, stiff, stiff});
+  EXPECT_TRUE(std::isinf(progress.seconds_left(1.0)));
+  progress.finished(soft);  // one soft impact in 10 s; what is left costs 1 + 2 + 2 of it
+  EXPECT_DOUBLE_EQ(progress.seconds_left(10.0), 50.0);
+  progress.finished(stiff);  // 3 of 6 done in 30 s
+  EXPECT_DOUBLE_EQ(progress.seconds_left(30.0), 30.0);
 }
 
 TEST(CampaignRun, OneAndTwoThreadsGiveTheSameFiles) {
