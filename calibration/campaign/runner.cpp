@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -25,6 +26,7 @@
 #include <thread>
 
 #include <fcntl.h>
+#include <time.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -51,6 +53,13 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t id) {
 void write_run_files(const fs::path& folder, const CampaignSpec& spec) {
   common::write_atomically((folder / "campaign.toml").string(), spec.text);
   results::write_manifest(folder.string(), describe_run(spec));
+}
+
+/// CPU time of the calling thread: what one impact costs, whatever the other threads do.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::string duration_text(double seconds) {
@@ -287,6 +296,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
       throw common::WriteError("cannot append to the results files in " + folder.string() + ": " + std::strerror(errno));
     }
     std::mutex write_mutex;
+    std::map<double, FrCost> cost_by_fr;  // with write_mutex held
     std::atomic<std::size_t> next{0};
     std::atomic<std::int64_t> finished{0};
     std::exception_ptr failure;
@@ -315,6 +325,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
         rec.omega = spec.beds[t.bed].cohesion.omega;
         rec.x = t.x;
         rec.seed = t.seed;
+        const double cpu_before = thread_cpu_seconds();
         try {
           rec.outcome = protocol::run_impact(*beds[t.bed], {t.fr, t.theta_deg, t.x, spec.series[t.series].impactor_diameter},
                                              spec.measure);
@@ -323,8 +334,12 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
           record_failure();
           return;
         }
+        const double cpu = thread_cpu_seconds() - cpu_before;
         std::lock_guard lock(write_mutex);
         if (failure) return;  // another worker failed while this one ran its impact
+        FrCost& cost = cost_by_fr[t.fr];
+        ++cost.impacts;
+        cost.cpu_seconds += cpu;
         // Ejecta first, the impact row last: an impact counts as done only once its row is complete.
         try {
           append(ejecta, ejecta_rows(rec), ejecta_path);
@@ -358,6 +373,10 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
     std::fclose(ejecta);
     if (failure) std::rethrow_exception(failure);
     summary.done_now = finished.load();
+    for (auto& [fr, cost] : cost_by_fr) {
+      cost.fr = fr;
+      summary.cost_by_fr.push_back(cost);
+    }
   }
   const std::vector<ImpactRecord> final_records = read_results(folder.string());
   summary.complete = static_cast<std::int64_t>(final_records.size()) == summary.total;

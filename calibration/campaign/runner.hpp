@@ -53,12 +53,20 @@ struct RunOptions {
   int parts = 1;
 };
 
+/// What the impacts at one Fr cost in this run: the CPU time of the thread that ran each one.
+struct FrCost {
+  double fr = 0.0;
+  std::int64_t impacts = 0;
+  double cpu_seconds = 0.0;  ///< summed over those impacts
+};
+
 struct RunSummary {
   std::int64_t total = 0;
   std::int64_t done_before = 0;  ///< found in the folder when resuming
   std::int64_t done_now = 0;
   bool complete = false;         ///< every impact done: the files were rewritten sorted by id
   double wall_seconds = 0.0;
+  std::vector<FrCost> cost_by_fr;  ///< the impacts run now, by ascending Fr
 };
 
 /// Runs the campaign's impacts that are not in its results folder yet. Holds an advisory lock on the

@@ -304,6 +304,26 @@ TEST(CampaignRun, TakesImpactsInAShuffledOrder) {
   EXPECT_NE(ids, (std::set<std::int64_t>{0, 1, 2, 3}));
 }
 
+TEST(CampaignRun, ReportsTheCostOfItsImpactsByFr) {
+  const fs::path folder = fresh_folder("costs");
+  campaign::RunOptions one;
+  one.threads = 1;
+  const campaign::RunSummary s = run(folder.string(), one);
+  ASSERT_EQ(s.cost_by_fr.size(), 2u);  // Fr = 20 and 40, ascending, six impacts each
+  EXPECT_EQ(s.cost_by_fr[0].fr, 20.0);
+  EXPECT_EQ(s.cost_by_fr[1].fr, 40.0);
+  EXPECT_EQ(s.cost_by_fr[0].impacts + s.cost_by_fr[1].impacts, 12);
+  EXPECT_EQ(s.cost_by_fr[0].impacts, 6);
+  // Seconds of the one worker's CPU, spent within the run's wall time (which adds the packing's pour).
+  EXPECT_GT(s.cost_by_fr[0].cpu_seconds, 0.0);
+  EXPECT_GT(s.cost_by_fr[1].cpu_seconds, 0.0);
+  EXPECT_LE(s.cost_by_fr[0].cpu_seconds + s.cost_by_fr[1].cpu_seconds, s.wall_seconds);
+  // A resumed run that finds everything done ran nothing and costs nothing.
+  campaign::RunOptions again;
+  again.resume = true;
+  EXPECT_TRUE(run(folder.string(), again).cost_by_fr.empty());
+}
+
 TEST(CampaignProgress, TimeLeftWeighsEachImpactByItsBedsCost) {
   // Two impacts on a bed stepped at dt = 1e-4 and two on a stiff bed at 5e-5, 1,000 grains each: an
   // impact on the stiff bed takes twice the steps.
