@@ -60,7 +60,7 @@ int run(const RunOptions& o) {
   options.log = [](const std::string& line) { std::cerr << line << std::endl; };
   if (!o.part.empty()) std::tie(options.part, options.parts) = parse_part(o.part);
   const campaign::RunSummary s = campaign::run_campaign(spec, options);
-  // What the impacts cost by Fr, which it rises with (docs/performance.md, "Campaigns").
+  // What the impacts cost by Fr (docs/performance.md, "Campaigns").
   for (const auto& c : s.cost_by_fr) {
     std::fprintf(stderr, "%s: Fr = %g: %lld impacts, %.2f s of a core each\n", spec.name.c_str(), c.fr,
                  static_cast<long long>(c.impacts), c.cpu_seconds / static_cast<double>(c.impacts));

@@ -16,14 +16,14 @@ void half_kick(std::size_t n, double half_dt, const double* fx, const double* fz
 
 /// What a drift found.
 struct DriftCheck {
-  bool moved_far;  ///< some grain is farther than sqrt(trigger) from where the neighbour list was built
+  bool moved_far;  ///< some grain is farther than sqrt(its trigger) from where the neighbour list was built
   bool broken;     ///< some grain's position or rotation is not finite
 };
 
 /// Drift of n grains: x += dt v. Reports against the positions at the last rebuild (x_built, z_built)
-/// and the squared displacement that calls for a new neighbour list (trigger).
-DriftCheck drift(std::size_t n, double dt, double trigger, const double* vx, const double* vz, const double* w,
-                 const double* x_built, const double* z_built, double* x, double* z);
+/// and each grain's squared displacement that calls for a new neighbour list (trigger).
+DriftCheck drift(std::size_t n, double dt, const double* trigger, const double* vx, const double* vz,
+                 const double* w, const double* x_built, const double* z_built, double* x, double* z);
 
 }  // namespace dem
 

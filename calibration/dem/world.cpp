@@ -87,6 +87,8 @@ std::size_t World::add_grain(const Grain& g) {
   gravity_.push_back(g.fixed ? 0.0 : params_.gravity);               // walls feel no gravity
   x_built_.push_back(g.x);
   z_built_.push_back(g.z);
+  allowance_.push_back(0.0);  // set at the rebuild this calls for
+  trigger_.push_back(0.0);
   rebuild_needed_ = true;
   if (!g.fixed && steps_ > 0) validate();
   return x_.size() - 1;
@@ -202,36 +204,49 @@ void World::rebuild() {
     cell_items_[static_cast<std::size_t>(cell_cursor_[static_cast<std::size_t>(cell_of_[i])]++)] = static_cast<std::int32_t>(i);
   }
 
-  const double extra = cutoff_extra();
+  assign_allowances();
+  const double half_skin = 0.5 * params_.skin;
+  const double rupture_part = params_.surface_tension > 0.0 ? rupture_ : 0.0;
   const double gamma_s = params_.surface_tension;
+  // Pair (i, j) enters the list within r_i + r_j (+ rupture) + a_i + a_j: for two grains on half the
+  // skin each, the cells' cut-off (cutoff_extra()) to the bit.
+  auto consider = [&](std::size_t i, std::size_t j) {
+    if (j <= i || (inv_mass_[i] == 0.0 && inv_mass_[j] == 0.0)) return;
+    const double sum_r = radius_[i] + radius_[j];
+    const double ddx = x_[j] - x_[i], ddz = z_[j] - z_[i];
+    const double cut = sum_r + (rupture_part + (allowance_[i] + allowance_[j]));
+    if (ddx * ddx + ddz * ddz >= cut * cut) return;
+    const double m_eff = inv_mass_[i] == 0.0   ? mass_[j]
+                         : inv_mass_[j] == 0.0 ? mass_[i]
+                                               : mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
+    const double di = 2.0 * radius_[i], dj = 2.0 * radius_[j];
+    const double d_star = 2.0 * di * dj / (di + dj);
+    row_.push_back({static_cast<std::int32_t>(j), sum_r, pair_damping(zeta_, m_eff, params_.k_n), pi * d_star * gamma_s,
+                    d_star, params_.max_overlap * std::min(di, dj)});
+  };
   for (std::size_t i = 0; i < n; ++i) {
     list_.start[i] = static_cast<std::int32_t>(list_.size());
     row_.clear();
-    const std::int32_t cx = cell_of_[i] % nx;
-    const std::int32_t cz = cell_of_[i] / nx;
-    for (std::int32_t dz = -1; dz <= 1; ++dz) {
-      const std::int32_t zz = cz + dz;
-      if (zz < 0 || zz >= nz) continue;
-      for (std::int32_t dx = -1; dx <= 1; ++dx) {
-        const std::int32_t xx = cx + dx;
-        if (xx < 0 || xx >= nx) continue;
-        const std::size_t c = static_cast<std::size_t>(zz * nx + xx);
-        for (std::int32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const auto j = static_cast<std::size_t>(cell_items_[static_cast<std::size_t>(k)]);
-          if (j <= i || (inv_mass_[i] == 0.0 && inv_mass_[j] == 0.0)) continue;
-          const double sum_r = radius_[i] + radius_[j];
-          const double ddx = x_[j] - x_[i], ddz = z_[j] - z_[i];
-          const double cut = sum_r + extra;
-          if (ddx * ddx + ddz * ddz >= cut * cut) continue;
-          const double m_eff = inv_mass_[i] == 0.0   ? mass_[j]
-                               : inv_mass_[j] == 0.0 ? mass_[i]
-                                                     : mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
-          const double di = 2.0 * radius_[i], dj = 2.0 * radius_[j];
-          const double d_star = 2.0 * di * dj / (di + dj);
-          row_.push_back({static_cast<std::int32_t>(j), sum_r, pair_damping(zeta_, m_eff, params_.k_n),
-                          pi * d_star * gamma_s, d_star, params_.max_overlap * std::min(di, dj)});
+    if (allowance_[i] > half_skin) {
+      // A fast grain's cut-off reaches beyond the cells around it: every grain is a candidate.
+      for (std::size_t j = i + 1; j < n; ++j) consider(i, j);
+    } else {
+      const std::int32_t cx = cell_of_[i] % nx;
+      const std::int32_t cz = cell_of_[i] / nx;
+      for (std::int32_t dz = -1; dz <= 1; ++dz) {
+        const std::int32_t zz = cz + dz;
+        if (zz < 0 || zz >= nz) continue;
+        for (std::int32_t dx = -1; dx <= 1; ++dx) {
+          const std::int32_t xx = cx + dx;
+          if (xx < 0 || xx >= nx) continue;
+          const std::size_t c = static_cast<std::size_t>(zz * nx + xx);
+          for (std::int32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(cell_items_[static_cast<std::size_t>(k)]);
+            if (allowance_[j] <= half_skin) consider(i, j);
+          }
         }
       }
+      for (const std::size_t f : fast_) consider(i, f);
     }
     // Rows sorted by partner, so that bridge states carry over from the previous list by a merge.
     std::sort(row_.begin(), row_.end(), [](const PairConstants& a, const PairConstants& b) { return a.j < b.j; });
@@ -255,6 +270,25 @@ void World::rebuild() {
   }
   rebuild_needed_ = false;
   ++rebuilds_;
+}
+
+void World::assign_allowances() {
+  const std::size_t n = size();
+  const double half_skin = 0.5 * params_.skin;
+  const double lookahead = static_cast<double>(fast_grain_lookahead_steps) * params_.dt;
+  fast_.clear();
+  for (std::size_t g = 0; g < n; ++g) {
+    const double room = std::hypot(vx_[g], vz_[g]) * lookahead;
+    allowance_[g] = half_skin;
+    if (room > half_skin) fast_.push_back(g);
+  }
+  if (fast_.size() > max_fast_grains) {
+    fast_.clear();  // a violent event: the whole bed on half the skin, as without allowances
+  }
+  for (const std::size_t g : fast_) {
+    allowance_[g] = std::min(std::hypot(vx_[g], vz_[g]) * lookahead, max_allowance);
+  }
+  for (std::size_t g = 0; g < n; ++g) trigger_[g] = allowance_[g] * allowance_[g];
 }
 
 // ---- forces -----------------------------------------------------------------------------------------
@@ -379,9 +413,8 @@ void World::step() {
     compute_forces();
   }
   const double dt = params_.dt;
-  const double trigger = 0.25 * params_.skin * params_.skin;  // rebuild once a grain moved skin/2
   half_kick();
-  const DriftCheck check = drift(n, dt, trigger, vx_.data(), vz_.data(), w_.data(), x_built_.data(), z_built_.data(),
+  const DriftCheck check = drift(n, dt, trigger_.data(), vx_.data(), vz_.data(), w_.data(), x_built_.data(), z_built_.data(),
                                  x_.data(), z_.data());
   ++steps_;
   if (check.broken) check_state();

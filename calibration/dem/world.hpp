@@ -117,6 +117,13 @@ class World {
   };
 
   void validate() const;
+  /// Each grain's allowance (how far it may move before the list is rebuilt) and its square: half
+  /// the skin, or for a fast grain the flight of fast_grain_lookahead_steps at its speed (at most
+  /// max_allowance), so that one fast grain does not rebuild the whole bed's list every few steps. A
+  /// pair beyond r_i + r_j (+ the rupture distance) + a_i + a_j when the list is built cannot interact
+  /// before one of the two has moved beyond its own allowance: the forces are those of a list with
+  /// the uniform skin, to the bit.
+  void assign_allowances();
   void rebuild();
   void compute_forces();
   /// Velocity Verlet half step: v += dt/2 (F/m - g), w += dt/2 T/I.
@@ -140,6 +147,11 @@ class World {
   std::vector<double> radius_, mass_, inv_mass_, inv_inertia_;
   std::vector<double> gravity_;  ///< g, or 0 for a wall
   std::vector<double> x_built_, z_built_;  ///< positions at the last rebuild
+  std::vector<double> allowance_, trigger_;  ///< d, and its square (assign_allowances)
+  std::vector<std::size_t> fast_;            ///< grains with more than half the skin
+  static constexpr std::int64_t fast_grain_lookahead_steps = 300;
+  static constexpr double max_allowance = 2.0;         ///< d
+  static constexpr std::size_t max_fast_grains = 64;   ///< beyond: none (each costs a pass over the bed)
 
   NeighbourList list_, old_list_;
   std::vector<PairConstants> row_;  ///< one row's pairs while a rebuild sorts them

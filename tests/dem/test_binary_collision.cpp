@@ -96,6 +96,24 @@ TEST_P(Collision, ContactDurationMatchesTheDampedOscillator) {
   EXPECT_NEAR(m.duration, a.duration, 2.0 * dt);  // the step count is exact to +-1 step at each end
 }
 
+TEST(BinaryCollision, AFastGrainFromAfarCollidesAsTheLawSaysWithFewListRebuilds) {
+  // At Fr = 80 from 10 d away, then apart: on half the 0.3 d skin the list is rebuilt every 19 steps
+  // (162 times over these 3,257 steps); with each fast grain's own allowance (world.hpp,
+  // assign_allowances) at most a tenth of that, and the collision must still be the law's, not a
+  // missed contact (e would be -1).
+  dem::Parameters p;
+  p.gravity = 0.0;
+  p.dt = dem::contact_time(p.k_n, 1.0) / 50.0;
+  const double speed = 80.0;
+  dem::World world(p, {{0.0, 0.0, 0.0, 0.0, 0.0, 1.0, false}, {11.0, 0.0, -speed, 0.0, 0.0, 1.0, false}});
+  const auto flight_steps = static_cast<std::int64_t>(10.0 / speed / p.dt);
+  world.run(flight_steps + 2000);  // the collision lasts some 50 steps
+  const Analytic a = clipped_collision(0.88, p.k_n, 0.5);
+  const double e = (world.grain(1).vx - world.grain(0).vx) / speed;  // separating over approaching
+  EXPECT_NEAR(e, a.restitution, 0.005 * a.restitution);
+  EXPECT_LT(world.rebuild_count(), 15);
+}
+
 INSTANTIATE_TEST_SUITE_P(StiffnessesAndSizes, Collision,
                          testing::Values(Case{2e5, 1.0, 1.0}, Case{2e7, 1.0, 1.0}, Case{2e5, 1.2, 0.8},
                                          Case{2e7, 0.8, 1.2}));

@@ -89,9 +89,10 @@ TEST(VectorPasses, HalfKickAndDriftAreTheScalarFormulasBitForBit) {
   }
 
   // Built where they stand: one step moves none beyond a trigger of 1e-4 d^2 (|v| dt < 0.01 d), ...
+  std::vector<double> trigger(n, 1e-4);
   std::vector<double> dx_ = x, dz_ = z;
   const std::vector<double> x_built = x, z_built = z;
-  dem::DriftCheck check = dem::drift(n, dt, 1e-4, kvx.data(), kvz.data(), kw.data(), x_built.data(), z_built.data(),
+  dem::DriftCheck check = dem::drift(n, dt, trigger.data(), kvx.data(), kvz.data(), kw.data(), x_built.data(), z_built.data(),
                                      dx_.data(), dz_.data());
   for (std::size_t i = 0; i < n; ++i) {
     ASSERT_EQ(dx_[i], x[i] + dt * kvx[i]) << i;
@@ -104,12 +105,18 @@ TEST(VectorPasses, HalfKickAndDriftAreTheScalarFormulasBitForBit) {
   std::vector<double> moved_built = x_built;
   moved_built[n - 1] -= 0.02;
   std::vector<double> again_x = x, again_z = z;
-  check = dem::drift(n, dt, 1e-4, kvx.data(), kvz.data(), kw.data(), moved_built.data(), z_built.data(),
+  check = dem::drift(n, dt, trigger.data(), kvx.data(), kvz.data(), kw.data(), moved_built.data(), z_built.data(),
                      again_x.data(), again_z.data());
   EXPECT_TRUE(check.moved_far);
   EXPECT_FALSE(check.broken);
+  // Each grain has its own trigger: with room for 0.03 d, that grain has not moved far.
+  trigger[n - 1] = 9e-4;
+  again_x = x, again_z = z;
+  check = dem::drift(n, dt, trigger.data(), kvx.data(), kvz.data(), kw.data(), moved_built.data(), z_built.data(),
+                     again_x.data(), again_z.data());
+  EXPECT_FALSE(check.moved_far);
   kw[n - 1] = std::numeric_limits<double>::infinity();
-  check = dem::drift(n, dt, 1e-4, kvx.data(), kvz.data(), kw.data(), x_built.data(), z_built.data(), x.data(),
+  check = dem::drift(n, dt, trigger.data(), kvx.data(), kvz.data(), kw.data(), x_built.data(), z_built.data(), x.data(),
                      z.data());
   EXPECT_TRUE(check.broken);
 }
