@@ -201,6 +201,7 @@ results::RunManifest describe_run(const CampaignSpec& spec) {
   run.seed = spec.series.front().seed;
   run.rise = spec.measure.rise;
   run.reference = spec.measure.reference == protocol::EjectionReference::surface ? "surface" : "grain";
+  run.active_depth = spec.measure.active_depth;
   run.box_width = spec.packing.width;
   run.fill_height = spec.packing.fill_height;
   run.min_diameter = spec.packing.min_diameter;

@@ -257,13 +257,14 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
     m.end_early = bool_or(r, "end_early", m.end_early);
     m.check_every = static_cast<int>(integer_or(r, "check_every", m.check_every, 1));
     m.margin = number_or(r, "margin", m.margin, non_negative, ">= 0 (d)");
+    m.active_depth = number_or(r, "active_depth", m.active_depth, non_negative, ">= 0 (d; 0: the whole bed moves)");
     const std::string reference = string_or(r, "reference", "grain");
     if (reference == "surface") {
       m.reference = protocol::EjectionReference::surface;
     } else if (reference != "grain") {
       r.fail(r.find("reference"), "reference", "expected \"grain\" (its own height) or \"surface\" (the bed surface)");
     }
-    r.reject_unknown({"rise", "max_time", "end_early", "check_every", "margin", "reference"});
+    r.reject_unknown({"rise", "max_time", "end_early", "check_every", "margin", "reference", "active_depth"});
   }
   {
     Reader r(path, table_or_empty(root, "output"), "output");

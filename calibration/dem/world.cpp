@@ -101,6 +101,12 @@ void World::set_velocity(std::size_t i, double vx, double vz, double w) {
   w_[i] = w;
 }
 
+void World::hold(std::size_t i) {
+  vx_[i] = vz_[i] = w_[i] = 0.0;
+  inv_mass_[i] = inv_inertia_[i] = gravity_[i] = 0.0;
+  rebuild_needed_ = true;  // its pairs with other held grains go, its dashpots see a wall
+}
+
 void World::set_capillary(double surface_tension, double bridge_volume) {
   params_.surface_tension = surface_tension;
   params_.bridge_volume = bridge_volume;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace protocol {
@@ -38,6 +39,19 @@ GrainState grain_state(const dem::World& world, std::size_t i) {
   const dem::Grain g = world.grain(i);
   const auto [fx, fz] = world.force(i);
   return {g.x, g.z, g.vx, g.vz, fx != 0.0 || fz != 0.0};
+}
+
+void hold_deep_bed(dem::World& world, double depth) {
+  const std::size_t n_bed = world.size() - 1;  // the impactor is the last grain
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n_bed; ++i) {
+    const dem::Grain g = world.grain(i);
+    if (!g.fixed) top = std::max(top, g.z + 0.5 * g.diameter);
+  }
+  for (std::size_t i = 0; i < n_bed; ++i) {
+    const dem::Grain g = world.grain(i);
+    if (!g.fixed && g.z < top - depth) world.hold(i);
+  }
 }
 
 dem::World start_impact(const dem::World& bed, const ImpactSpec& spec) {
@@ -136,7 +150,8 @@ bool ImpactObserver::observe_frame(double t) {
 
 results::ImpactOutcome run_impact(const dem::World& bed, const ImpactSpec& spec, const MeasureSpec& m) {
   dem::World world = start_impact(bed, spec);
-  ImpactObserver observer(world, spec, m);
+  ImpactObserver observer(world, spec, m);  // before holding: it takes the box from the walls
+  if (m.active_depth > 0.0) hold_deep_bed(world, m.active_depth);
   const double t_start = world.time();
   const auto steps_max = static_cast<std::int64_t>(std::ceil(m.max_time / world.parameters().dt));
   for (std::int64_t done = 0; done < steps_max;) {

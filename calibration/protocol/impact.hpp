@@ -35,6 +35,10 @@ struct MeasureSpec {
   /// A grain in contact is settled once even all its kinetic energy could not lift it to the ejection
   /// height: z + v^2 / (2 g) <= reference + rise - margin.
   double margin = 0.2;
+  /// The active region, d: > 0 holds every bed grain whose centre lies deeper than this below the
+  /// bed's top (World::hold) for the impact, so that the deep bed costs no pair forces; 0, the whole
+  /// bed moves. docs/calibration.md gives what it changes.
+  double active_depth = 0.0;
 };
 
 /// Shoots the impactor onto a copy of `bed` (a relaxed packing, at rest) and measures the outcome.

@@ -23,6 +23,9 @@ struct GrainState {
 /// The impactor's start on a bed: the bed with the impactor added (its last grain), moving at the
 /// impact velocity from clear of every grain, on the line that meets the surface at spec.x.
 dem::World start_impact(const dem::World& bed, const ImpactSpec& spec);
+/// Holds (World::hold) every mobile bed grain of start_impact's World whose centre lies deeper than
+/// `depth` below the bed's top (d): MeasureSpec::active_depth.
+void hold_deep_bed(dem::World& world, double depth);
 
 class ImpactObserver {
  public:

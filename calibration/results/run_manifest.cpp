@@ -55,7 +55,9 @@ void write_manifest(const std::string& folder, const RunManifest& run) {
                    {"campaign_fnv1a64", hex64(run.campaign_hash)},
                    {"engine", run.engine},
                    {"seed", seed_entry(run.seed)}};
-  root.insert("measurement", toml::table{{"rise", run.rise}, {"reference", run.reference}});
+  toml::table measurement{{"rise", run.rise}, {"reference", run.reference}};
+  if (run.active_depth > 0.0) measurement.insert("active_depth", run.active_depth);  // absent: the whole bed moved
+  root.insert("measurement", std::move(measurement));
   root.insert("packing", toml::table{{"box_width", run.box_width},
                                      {"fill_height", run.fill_height},
                                      {"min_diameter", run.min_diameter},
@@ -109,7 +111,10 @@ RunManifest read_manifest(const std::string& folder) {
     if (run.reference != "surface" && run.reference != "grain") {
       m.fail(m.find("reference"), "reference", "expected \"surface\" or \"grain\"");
     }
-    m.reject_unknown({"rise", "reference"});
+    if (const toml::node* depth = m.find("active_depth")) {
+      run.active_depth = m.check_number(*depth, "active_depth", non_negative, ">= 0 (d)");
+    }
+    m.reject_unknown({"rise", "reference", "active_depth"});
   }
   {
     Reader p(path, *root.subtable("packing", true), "packing");

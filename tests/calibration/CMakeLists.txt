@@ -7,6 +7,7 @@ set_tests_properties(calibration.packing PROPERTIES TIMEOUT 900 LABELS slow)
 
 add_executable(test_campaign test_campaign.cpp)
 target_link_libraries(test_campaign PRIVATE splash_campaign GTest::gtest_main)
+target_compile_definitions(test_campaign PRIVATE SPLASH_CAMPAIGNS_DIR="${PROJECT_SOURCE_DIR}/calibration/campaigns")
 # One process: the tiny bed is poured once (cached in the temporary folder) and shared.
 add_test(NAME calibration.campaign COMMAND test_campaign)
 set_tests_properties(calibration.campaign PROPERTIES TIMEOUT 600)

@@ -81,12 +81,29 @@ TEST(CampaignFile, ErrorsNameFileLineAndKey) {
                                                    "wall_diameter, min_diameter, max_diameter, grains, seed, k_n, e_n, mu, dt, "
                                                    "rest_energy, max_time)");
   EXPECT_EQ(error_of(edit("repeats = 3", "repeats = 0")), "c.toml:10: impacts.repeats: must be >= 1");
+  EXPECT_EQ(error_of(edit("max_time = 10.0", "max_time = 10.0\nactive_depth = -1")),
+            "c.toml:15: measurement.active_depth: value -1 is out of range: must be >= 0 (d; 0: the whole bed moves)");
   EXPECT_EQ(error_of(edit("Fr = [20, 40]", "Fr = [20, -4]")), "c.toml:8: impacts.Fr: value -4 is out of range: must be > 0");
   EXPECT_NE(error_of(edit("step = 50", "step = 0")).find("impacts.theta_deg.step: value 0 is out of range"), std::string::npos);
   EXPECT_NE(error_of(edit("splash-campaign/1", "splash-campaign/2")).find("c.toml:1: schema: unknown schema"), std::string::npos);
   EXPECT_NE(error_of(edit("spread = 2.0", "spread = 5.0")).find("impacts.spread: leaves less than 2 d to the walls"), std::string::npos);
   std::string no_impacts = base.substr(0, base.find("[impacts]"));
   EXPECT_NE(error_of(no_impacts).find("impacts: missing (required key)"), std::string::npos);
+}
+
+TEST(CampaignFile, EveryShippedCampaignParsesAndPlans) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(SPLASH_CAMPAIGNS_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++files;
+    const std::string text = slurp(entry.path());
+    const std::string name = "calibration/campaigns/" + entry.path().filename().string();
+    campaign::CampaignSpec spec;
+    ASSERT_NO_THROW(spec = campaign::parse_campaign(text, name)) << name;
+    EXPECT_FALSE(campaign::plan(spec).empty()) << name;
+    EXPECT_EQ(spec.output, "results/" + spec.name) << name << ": its results belong in results/ under its name";
+  }
+  EXPECT_GT(files, 30);
 }
 
 TEST(CampaignFile, DefaultsAreThePapers) {
@@ -230,6 +247,7 @@ TEST(CampaignRun, TinyCampaignEndToEnd) {
   ASSERT_EQ(manifest.beds.size(), 1u);
   EXPECT_EQ(manifest.beds[0].packing, records.front().packing);
   EXPECT_EQ(manifest.reference, "grain");  // the campaign file's default
+  EXPECT_EQ(manifest.active_depth, 0.0);    // the whole bed moved
   // A second run without --resume is refused rather than mixing runs.
   EXPECT_THROW(run(folder.string()), campaign::CampaignError);
 }
@@ -322,6 +340,18 @@ TEST(CampaignRun, ReportsTheCostOfItsImpactsByFr) {
   campaign::RunOptions again;
   again.resume = true;
   EXPECT_TRUE(run(folder.string(), again).cost_by_fr.empty());
+}
+
+TEST(CampaignRun, RecordsItsActiveRegionInRunToml) {
+  const fs::path folder = fresh_folder("active-region");
+  std::string text = tiny_campaign(folder.string());
+  text.replace(text.find("max_time = 10.0"), 15, "max_time = 10.0\nactive_depth = 3.5");
+  const campaign::CampaignSpec spec = campaign::parse_campaign(text, "tiny.toml");
+  EXPECT_EQ(spec.measure.active_depth, 3.5);
+  campaign::RunOptions one;
+  one.max_new = 1;
+  campaign::run_campaign(spec, one);
+  EXPECT_EQ(results::read_manifest(folder.string()).active_depth, 3.5);
 }
 
 TEST(CampaignProgress, TimeLeftWeighsEachImpactByItsBedsCost) {
