@@ -1,7 +1,9 @@
 // The time a campaign run has left, from the impacts finished so far, each weighed by its expected
 // cost. A bed's impacts cost in proportion to its grains and its steps per time unit (a stiff bed's
-// smaller dt doubles them); the runner also takes impacts in a shuffled order, so that what is done
-// is a fair sample of what is left (in plan order, cheap beds and low Fr would come first).
+// dt of 5e-5 instead of 9e-5 nearly doubles them). The cost also rises with Fr (0.5 to 1.8 s of a
+// core an impact from Fr = 10 to 50 in quick.toml), which no weight here models: the runner takes
+// impacts in a shuffled order, so that what is done is a fair sample of what is left (in plan order,
+// cheap beds and low Fr would come first).
 #ifndef CAMPAIGN_PROGRESS_HPP
 #define CAMPAIGN_PROGRESS_HPP
 
@@ -13,7 +15,8 @@
 namespace campaign {
 
 /// Expected cost of one impact on a bed of `grains` grains stepped at `dt`: its grain-steps per unit
-/// of simulated time (an impact's duration hardly depends on Fr: 1.5 to 2.7 time units on average).
+/// of simulated time (an impact's simulated duration hardly depends on Fr: 1.5 to 2.7 time units on
+/// average over the committed campaigns).
 inline double expected_impact_cost(std::size_t grains, double dt) { return static_cast<double>(grains) / dt; }
 
 class Progress {

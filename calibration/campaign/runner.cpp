@@ -338,9 +338,6 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
         const double cpu = thread_cpu_seconds() - cpu_before;
         std::lock_guard lock(write_mutex);
         if (failure) return;  // another worker failed while this one ran its impact
-        FrCost& cost = cost_by_fr[t.fr];
-        ++cost.impacts;
-        cost.cpu_seconds += cpu;
         // Ejecta first, the impact row last: an impact counts as done only once its row is complete.
         try {
           append(ejecta, ejecta_rows(rec), ejecta_path);
@@ -349,6 +346,10 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
           record_failure();
           return;
         }
+        FrCost& cost = cost_by_fr[t.fr];  // the impacts written, as done_now counts them
+        cost.fr = t.fr;
+        ++cost.impacts;
+        cost.cpu_seconds += cpu;
         const std::int64_t n = ++finished;
         progress.finished(costs[k]);
         const auto now = std::chrono::steady_clock::now();
@@ -374,10 +375,7 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
     std::fclose(ejecta);
     if (failure) std::rethrow_exception(failure);
     summary.done_now = finished.load();
-    for (auto& [fr, cost] : cost_by_fr) {
-      cost.fr = fr;
-      summary.cost_by_fr.push_back(cost);
-    }
+    for (const auto& [fr, cost] : cost_by_fr) summary.cost_by_fr.push_back(cost);
   }
   const std::vector<ImpactRecord> final_records = read_results(folder.string());
   summary.complete = static_cast<std::int64_t>(final_records.size()) == summary.total;

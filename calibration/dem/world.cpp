@@ -285,14 +285,12 @@ void World::assign_allowances() {
   fast_.clear();
   for (std::size_t g = 0; g < n; ++g) {
     const double room = std::hypot(vx_[g], vz_[g]) * lookahead;
-    allowance_[g] = half_skin;
+    allowance_[g] = room > half_skin ? std::min(room, max_allowance) : half_skin;
     if (room > half_skin) fast_.push_back(g);
   }
-  if (fast_.size() > max_fast_grains) {
-    fast_.clear();  // a violent event: the whole bed on half the skin, as without allowances
-  }
-  for (const std::size_t g : fast_) {
-    allowance_[g] = std::min(std::hypot(vx_[g], vz_[g]) * lookahead, max_allowance);
+  if (fast_.size() > max_fast_grains) {  // a violent event: the whole bed on half the skin
+    for (const std::size_t g : fast_) allowance_[g] = half_skin;
+    fast_.clear();
   }
   for (std::size_t g = 0; g < n; ++g) trigger_[g] = allowance_[g] * allowance_[g];
 }

@@ -61,8 +61,9 @@ class World {
   std::size_t add_grain(const Grain& grain);
   /// Sets a grain's velocity (translation and rotation).
   void set_velocity(std::size_t i, double vx, double vz, double w);
-  /// Holds grain i where it is from now on: it stops and becomes a wall (infinite mass, no gravity),
-  /// which grains still touch; pairs of two held grains leave the neighbour list at the next step.
+  /// Holds grain i (an index below size(), unchecked as for set_velocity) where it is from now on: it
+  /// stops and becomes a wall (infinite mass, no gravity) that grains still touch; pairs of two held
+  /// grains leave the neighbour list at the next step. It cannot be released.
   void hold(std::size_t i);
 
   /// Capillary cohesion: bridges pull with pi d* Gamma (Eqs. 3-5). With bridges forming enabled, a
