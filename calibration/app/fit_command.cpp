@@ -5,14 +5,19 @@
 #include "report/report.hpp"
 #include "results/run_manifest.hpp"
 #include "common/files.hpp"
+#include "common/input_error.hpp"
 #include "results/tables.hpp"  // ResultsError
 
 #include <splash/model.hpp>
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -45,7 +50,21 @@ void write_model(const splash::detail::ModelContents& model, const std::string& 
   common::write_atomically(output, text);
 }
 
+/// Refuses a model file the fit could not write before the fit's minutes, not after them (the report
+/// folder is created by the report itself).
+void require_writable_output(const std::string& output) {
+  const std::filesystem::path parent = std::filesystem::path(output).parent_path();
+  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
+  if (!std::filesystem::is_directory(folder)) {
+    throw common::InputError("-o " + output + ": the folder " + folder.string() + " does not exist");
+  }
+  if (::access(folder.c_str(), W_OK) != 0) {
+    throw common::WriteError("-o " + output + ": cannot write into " + folder.string() + ": " + std::strerror(errno));
+  }
+}
+
 void fit(const FitOptions& o) {
+  require_writable_output(o.output);
   if (!o.checks.empty()) {
     const bool wet = std::any_of(o.results.begin(), o.results.end(),
                                  [](const auto& folder) { return results::has_wet_beds(results::read_manifest(folder)); });

@@ -1,6 +1,7 @@
 #include "spec.hpp"
 
-#include "toml_reader.hpp"  // src/internal: the strict table reader shared with model files
+#include "toml_reader.hpp"
+#include "validate.hpp"         // format_number  // src/internal: the strict table reader shared with model files
 
 #include "common/files.hpp"  // fnv1a64
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -18,6 +20,15 @@ using Reader = splash::detail::TableReader<CampaignError>;
 
 bool positive(double x) { return x > 0.0; }
 bool non_negative(double x) { return x >= 0.0; }
+
+// What a campaign may ask for: far beyond any 2D campaign (the shipped ones hold 40 d x 40 d beds of
+// 1,600 grains and a few thousand impacts), and small enough that a typo (a repeats of 1e9, a box of
+// 1e9 d) is refused while it is read, not after hours or at an allocation that fails.
+constexpr std::size_t max_sweep_values = 100'000;
+constexpr std::int64_t max_repeats = 1'000'000;
+constexpr double max_box_side = 1e4;       // d
+constexpr double max_box_area = 1e6;       // d^2: about a million grains
+constexpr double max_impacts = 1e7;        // beds x points x repeats
 
 /// A list [a, b, ...] or a sweep {from = a, to = b, step = s} (inclusive).
 std::vector<double> values(Reader& r, std::string_view key, const std::function<bool(double)>& rule,
@@ -33,7 +44,11 @@ std::vector<double> values(Reader& r, std::string_view key, const std::function<
     const double step = sweep.number("step", positive, "> 0");
     sweep.reject_unknown({"from", "to", "step"});
     if (to < from) r.fail(&node, key, "'to' must be >= 'from'");
-    const auto n = static_cast<std::size_t>(std::floor((to - from) / step + 1e-9)) + 1;
+    const double count = std::floor((to - from) / step + 1e-9) + 1.0;
+    if (!(count <= static_cast<double>(max_sweep_values))) {
+      r.fail(&node, key, "the sweep gives more than " + std::to_string(max_sweep_values) + " values");
+    }
+    const auto n = static_cast<std::size_t>(count);
     for (std::size_t i = 0; i < n; ++i) out.push_back(from + static_cast<double>(i) * step);
   } else {
     r.fail(&node, key, "expected a list of numbers or a table {from, to, step}");
@@ -57,12 +72,14 @@ double number_or(Reader& r, std::string_view key, double fallback, const std::fu
   return node ? r.check_number(*node, key, rule, rule_text) : fallback;
 }
 
-std::int64_t integer_or(Reader& r, std::string_view key, std::int64_t fallback, std::int64_t min) {
+std::int64_t integer_or(Reader& r, std::string_view key, std::int64_t fallback, std::int64_t min,
+                        std::int64_t max = std::numeric_limits<std::int64_t>::max()) {
   const toml::node* node = r.find(key);
   if (!node) return fallback;
   if (!node->is_integer()) r.fail(node, key, "expected an integer");
   const std::int64_t v = *node->value<std::int64_t>();
   if (v < min) r.fail(node, key, "must be >= " + std::to_string(min));
+  if (v > max) r.fail(node, key, "must be <= " + std::to_string(max));
   return v;
 }
 
@@ -176,7 +193,7 @@ ImpactSeries read_one_series(Reader& r, double width) {
   ImpactSeries s;
   s.fr = values(r, "Fr", positive, "> 0");
   s.theta_deg = values(r, "theta_deg", [](double x) { return x > 0.0 && x <= 90.0; }, "in (0, 90] degrees");
-  s.repeats = static_cast<int>(integer_or(r, "repeats", s.repeats, 1));
+  s.repeats = static_cast<int>(integer_or(r, "repeats", s.repeats, 1, max_repeats));
   s.spread = number_or(r, "spread", s.spread, non_negative, ">= 0 (d)");
   s.seed = static_cast<std::uint64_t>(integer_or(r, "seed", 1, 0));
   s.impactor_diameter = number_or(r, "diameter", 1.0, positive, "> 0 (d)");
@@ -229,13 +246,18 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
   {
     Reader r(path, table_or_empty(root, "packing"), "packing");
     protocol::PackingSpec& p = c.packing;
-    p.width = number_or(r, "width", p.width, positive, "> 0");
-    p.fill_height = number_or(r, "fill_height", p.fill_height, positive, "> 0");
+    const auto box_side = [](double x) { return x > 0.0 && x <= max_box_side; };
+    p.width = number_or(r, "width", p.width, box_side, "in (0, 1e4] (d)");
+    p.fill_height = number_or(r, "fill_height", p.fill_height, box_side, "in (0, 1e4] (d)");
+    if (p.width * p.fill_height > max_box_area) {
+      r.fail(r.find("width") ? r.find("width") : r.find("fill_height"), "width",
+             "width x fill_height must be <= 1e6 d^2 (about a million grains)");
+    }
     p.wall_diameter = number_or(r, "wall_diameter", p.wall_diameter, positive, "> 0");
     p.min_diameter = number_or(r, "min_diameter", p.min_diameter, positive, "> 0");
     p.max_diameter = number_or(r, "max_diameter", p.max_diameter, positive, "> 0");
     if (p.max_diameter < p.min_diameter) r.fail(r.find("max_diameter"), "max_diameter", "must be >= min_diameter");
-    p.grains = static_cast<std::size_t>(integer_or(r, "grains", 0, 0));
+    p.grains = static_cast<std::size_t>(integer_or(r, "grains", 0, 0, static_cast<std::int64_t>(max_box_area)));
     c.packing_seeds = seeds(r);
     p.seed = c.packing_seeds.front();
     p.dem.k_n = number_or(r, "k_n", p.dem.k_n, positive, "> 0 (m g / d)");
@@ -249,6 +271,16 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
   }
   read_beds(c, root);
   read_series(c, root);
+  double impacts = 0.0;
+  for (const ImpactSeries& s : c.series) {
+    impacts += static_cast<double>(s.fr.size()) * static_cast<double>(s.theta_deg.size()) * s.repeats;
+  }
+  impacts *= static_cast<double>(c.beds.size());
+  if (impacts > max_impacts) {
+    root.fail(root.find("impacts"), "impacts",
+              "the campaign asks for " + splash::detail::format_number(impacts) +
+                  " impacts (beds x Fr x theta x repeats), more than 1e7: split it into several campaigns");
+  }
   {
     Reader r(path, table_or_empty(root, "measurement"), "measurement");
     protocol::MeasureSpec& m = c.measure;

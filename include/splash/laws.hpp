@@ -4,7 +4,7 @@
 // impact angle theta in radians measured from the horizontal, the cohesion number Co = F_c^max / (m g)
 // (Eq. 6) and the liquid content Omega = liquid mass / solid mass, a fraction (Eq. 7; 0.01 = 1 %).
 //
-// Valid inputs: Fr >= 0, theta in (0, pi/2], Co >= 0, Omega in [0, 1), all finite. Anything else throws
+// Valid inputs: Fr in [0, 1e4], theta in [1e-6, pi/2], Co >= 0, Omega in [0, 1), all finite. Anything else throws
 // splash::Error naming the argument, its value and the valid range. These functions know nothing of a
 // model's calibrated range: splash::Model applies that policy.
 #ifndef SPLASH_LAWS_HPP
@@ -94,10 +94,10 @@ struct CohesionFactors {
   bool cohesive = false;     ///< true when either law departs from the cohesionless one
 };
 
-/// Eq. 8, mean restitution coefficient |v_out| / |v_in|. theta in radians, (0, pi/2].
+/// Eq. 8, mean restitution coefficient |v_out| / |v_in|. theta in radians, [1e-6, pi/2].
 SPLASH_API double restitution_mean(const ReboundLaw& law, double theta);
 
-/// Eq. 9, mean vertical restitution coefficient v_out,z / |v_in,z|. theta in radians, (0, pi/2].
+/// Eq. 9, mean vertical restitution coefficient v_out,z / |v_in,z|. theta in radians, [1e-6, pi/2].
 SPLASH_API double vertical_restitution_mean(const ReboundLaw& law, double theta);
 
 /// Eq. 11, N0 = alpha (1 - e^2) for a mean restitution e in [0, 1].

@@ -142,12 +142,12 @@ class SPLASH_API Model {
   /// Throws Error for a model that states no bands (has_uncertainty_bands()).
   UncertaintyBands uncertainty_bands(double fr, double theta, double co, double omega) const;
 
-  /// Rebound means at angle theta (radians, (0, pi/2]).
+  /// Rebound means at angle theta (radians, [1e-6, pi/2]).
   ReboundMean rebound(double theta) const;
   /// Rebound means over n angles; outputs may be null to skip them.
   void rebound(std::size_t n, const double* theta, double* e, double* e_z) const;
 
-  /// Ejecta mean of one impact (Fr >= 0, theta in (0, pi/2] rad, Co >= 0, Omega in [0, 1)).
+  /// Ejecta mean of one impact (Fr in [0, 1e4], theta in [1e-6, pi/2] rad, Co >= 0, Omega in [0, 1)).
   EjectaMean ejecta(double fr, double theta, double co, double omega) const;
   /// N_ej over n impacts whose bed changes at every impact. Every element is validated; on a bad one
   /// this throws Error naming its index, and the contents of n_ej are then unspecified.
@@ -182,7 +182,7 @@ class SPLASH_API Bed {
   /// throws Error naming its index, and the contents of n_ej are then unspecified.
   void ejecta(std::size_t n, const double* fr, const double* theta, double* n_ej) const;
 
-  /// One splash event of an impact (Fr >= 0, theta in (0, pi/2] rad) drawn with `g` (event.hpp gives
+  /// One splash event of an impact (Fr in [0, 1e4], theta in [1e-6, pi/2] rad) drawn with `g` (event.hpp gives
   /// the families and the energy bound). Inputs are checked as by ejecta(); throws Error when the model
   /// has no [distributions]. Reproducible: the same generator state gives the same event, on every
   /// platform whose libm gives the same exp, log, sin and cos (docs/distributions.md). Thread-safe with
@@ -207,7 +207,9 @@ class SPLASH_API Bed {
   EventMoments moments(double fr, double theta) const;
   /// The same averaged over impacts at angle theta whose Froude numbers follow `fr` (rebound moments
   /// weighted by the rebound probability, ejecta moments by the ejecta count: per rebound and per
-  /// ejected grain, as for one impact). Throws Error for a truncated normal reaching below Fr = 0.
+  /// ejected grain, as for one impact). Throws Error for a truncated normal reaching below Fr = 0, and
+  /// for a family with more than 1e-9 of its impacts above Fr = 1e4 (the largest Fr taken). Moments
+  /// that overflow (a model file's values far beyond a fit's) throw Error rather than return.
   EventMoments moments(const ImpactSpeeds& fr, double theta) const;
 
  private:

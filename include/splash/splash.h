@@ -9,8 +9,8 @@
  *    threads at once: all evaluation calls are read-only.
  *  - Only fixed-width types and double cross this boundary. Arrays are plain contiguous doubles with
  *    an int64_t count.
- *  - Units are dimensionless (docs/theory.md): Fr = V / sqrt(g d); theta in radians from the
- *    horizontal, (0, pi/2]; Co = F_c^max / (m g) (Eq. 6); Omega a mass fraction in [0, 1) (Eq. 7).
+ *  - Units are dimensionless (docs/theory.md): Fr = V / sqrt(g d), in [0, 1e4]; theta in radians from the
+ *    horizontal, [1e-6, pi/2]; Co = F_c^max / (m g) (Eq. 6); Omega a mass fraction in [0, 1) (Eq. 7).
  *  - Floating-point guard: every call runs with floating-point traps masked and restores the caller's
  *    floating-point environment on return, so a host built with FP traps (gfortran -ffpe-trap=...) gets
  *    an error status, never a signal, from inside the library.

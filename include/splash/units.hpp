@@ -13,7 +13,7 @@ inline constexpr double standard_gravity = 9.80665;
 /// An impact in dimensionless form: the inputs of Model::ejecta.
 struct Impact {
   double fr = 0.0;     ///< impact Froude number V_i / sqrt(g d)
-  double theta = 0.0;  ///< impact angle from the horizontal, radians, (0, pi/2]
+  double theta = 0.0;  ///< impact angle from the horizontal, radians, [1e-6, pi/2]
   double co = 0.0;     ///< cohesion number of the bed, Eq. 6
   double omega = 0.0;  ///< liquid content of the bed, a mass fraction, Eq. 7
 };
@@ -21,7 +21,7 @@ struct Impact {
 /// An impact in SI units. Every field must be finite; dimensions must be positive.
 struct ImpactSI {
   double speed = 0.0;             ///< impact speed |V_i|, m/s (>= 0)
-  double angle = 0.0;             ///< impact angle from the horizontal, radians, (0, pi/2]
+  double angle = 0.0;             ///< impact angle from the horizontal, radians, [1e-6, pi/2]
   double grain_diameter = 0.0;    ///< mean grain diameter d, m (> 0)
   double grain_density = 2650.0;  ///< grain density rho_p, kg/m^3 (> 0); quartz by default
   double surface_tension = 0.0;   ///< liquid surface tension Gamma, N/m (>= 0); 0.072 for water at 25 C

@@ -25,6 +25,8 @@ void run_eval(const EvalOptions& o) {
   const std::vector<double> thetas = angles_in_degrees(o.impact);
   const std::vector<double> cos = cohesion_numbers(o.impact);
   const std::vector<double> omegas = liquid_contents(o.impact);
+  check_table_rows(static_cast<double>(frs.size()) * static_cast<double>(thetas.size()) *
+                   static_cast<double>(cos.size()) * static_cast<double>(omegas.size()));
 
   if (o.uncertainty && !model.has_uncertainty_bands()) {
     throw Error("--uncertainty: model '" + model.name() + "' states no uncertainty bands (its file has no "
@@ -64,7 +66,8 @@ void add_eval_command(CLI::App& app) {
   CLI::App* eval = app.add_subcommand("eval", "Evaluate the rebound and ejecta laws at a point or over sweeps");
   eval->footer(
       "Each of --fr, --theta, --co, --omega, --speed, --surface-tension takes a value, a list (10,20,40)\n"
-      "or an inclusive sweep START:STOP:STEP (10:120:10); every combination is evaluated.\n"
+      "or an inclusive sweep START:STOP:STEP (10:120:10); every combination is evaluated (at most\n"
+      "1,000,000 rows a run).\n"
       "Example: splash eval --fr 10:120:10 --theta 10 --co 10 --omega 0.05");
   add_impact_options(*eval, options->impact);
   eval->add_option("--format", options->format, "Output: table, csv or json")->capture_default_str();

@@ -1,6 +1,7 @@
 #include "impact_options.hpp"
 
 #include "sweep.hpp"
+#include "validate.hpp"
 
 #include <splash/errors.hpp>
 
@@ -25,7 +26,7 @@ const CLI::Validator not_empty(
 
 void add_impact_options(CLI::App& command, ImpactOptions& options) {
   command.add_option("--fr", options.fr, "Impact Froude number V/sqrt(g d), >= 0")->check(not_empty);
-  command.add_option("--theta", options.theta, "Impact angle from the horizontal, degrees, (0, 90]")->required()->check(not_empty);
+  command.add_option("--theta", options.theta, "Impact angle from the horizontal, degrees, [6e-5, 90]")->required()->check(not_empty);
   command.add_option("--co", options.co, "Cohesion number 6 Gamma/(rho_p d^2 g), >= 0 (default 0)")->check(not_empty);
   command.add_option("--omega", options.omega, "Liquid content, mass fraction in [0, 1): 0.01 is 1 % (default 0)")
       ->check(not_empty);
@@ -48,8 +49,8 @@ Model load_model(const ImpactOptions& o) { return Model::load(o.model).with_rang
 std::vector<double> angles_in_degrees(const ImpactOptions& o) {
   std::vector<double> out = parse_sweep(o.theta, "--theta");
   for (double deg : out) {
-    if (!(deg > 0.0 && deg <= 90.0)) {
-      throw Error("--theta " + o.theta + ": the impact angle is in degrees from the horizontal, in (0, 90]");
+    if (!(deg >= 6e-5 && deg <= 90.0)) {
+      throw Error("--theta " + o.theta + ": the impact angle is in degrees from the horizontal, in [6e-5, 90]");
     }
   }
   return out;
@@ -78,6 +79,13 @@ std::vector<double> cohesion_numbers(const ImpactOptions& o) {
 
 std::vector<double> liquid_contents(const ImpactOptions& o) {
   return o.omega.empty() ? std::vector<double>{0.0} : parse_sweep(o.omega, "--omega");
+}
+
+void check_table_rows(double rows) {
+  if (rows > static_cast<double>(max_table_rows)) {
+    throw Error("the sweeps combine into " + detail::format_number(rows) + " rows, more than the " +
+                std::to_string(max_table_rows) + " a table holds: split them over several runs");
+  }
 }
 
 }  // namespace splash::cli

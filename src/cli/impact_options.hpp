@@ -33,12 +33,19 @@ void add_impact_options(CLI::App& command, ImpactOptions& options);
 Model load_model(const ImpactOptions& o);
 /// Froude numbers from --fr, or from --speed and --diameter. Throws Error if neither or both are given.
 std::vector<double> froude_numbers(const ImpactOptions& o);
-/// Impact angles in degrees from --theta, each in (0, 90].
+/// Impact angles in degrees from --theta, each in [6e-5, 90] (the library's [1e-6, pi/2] rad).
 std::vector<double> angles_in_degrees(const ImpactOptions& o);
 /// Cohesion numbers from --co, or from --surface-tension (Eq. 6); {0} when neither is given.
 std::vector<double> cohesion_numbers(const ImpactOptions& o);
 /// Liquid contents from --omega; {0} when not given.
 std::vector<double> liquid_contents(const ImpactOptions& o);
+
+/// The most rows a table command (eval, moments) holds: its output is aligned, so it is written
+/// whole at the end, about 500 bytes a row.
+inline constexpr std::size_t max_table_rows = 1'000'000;
+/// Throws Error when the combinations of the sweeps, `rows` of them, exceed max_table_rows, before
+/// any is evaluated.
+void check_table_rows(double rows);
 
 }  // namespace splash::cli
 

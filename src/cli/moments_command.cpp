@@ -89,6 +89,8 @@ void run_moments(const MomentsOptions& o) {
   const std::vector<double> thetas = angles_in_degrees(o.impact);
   const std::vector<double> cos = cohesion_numbers(o.impact);
   const std::vector<double> omegas = liquid_contents(o.impact);
+  check_table_rows(static_cast<double>(frs.size() + distributions.size()) * static_cast<double>(thetas.size()) *
+                   static_cast<double>(cos.size()) * static_cast<double>(omegas.size()));
   TableWriter table({"Fr", "theta_deg", "Co", "Omega", "P_rebound", "e_mean", "e_var", "rebound_angle_deg_mean",
                      "rebound_angle_deg_var", "rebound_vx_mean", "rebound_vz_mean", "N_mean", "N_var", "speed_mean",
                      "speed_var", "ejection_angle_deg_mean", "ejection_angle_deg_var", "ejection_vx_mean",

@@ -208,7 +208,22 @@ struct Average {
     m.energy_ratio = sum.energy_in > 0.0 ? sum.energy_out / sum.energy_in : 0.0;
     m.momentum_in = {sum.fr_cos / weight, -sum.fr_sin / weight};
     m.momentum_out = {sum.momentum_out_x / weight, sum.momentum_out_z / weight};
+    require_finite(m);
     return m;
+  }
+
+  /// Inputs within their bounds give finite moments for every fitted model; a model file's values
+  /// far beyond any fit (a mean ln speed of 700) may not, and that is an error, not a result.
+  static void require_finite(const EventMoments& m) {
+    const Moment moments[] = {m.e, m.rebound_angle, m.rebound_vx, m.rebound_vz, m.ejecta_count, m.ejection_speed,
+                              m.ejection_angle, m.ejection_vx, m.ejection_vz};
+    bool finite = std::isfinite(m.rebound_probability) && std::isfinite(m.ejecta_vz_flux) &&
+                  std::isfinite(m.energy_ratio) && std::isfinite(m.momentum_out.x) && std::isfinite(m.momentum_out.z);
+    for (const Moment& q : moments) finite = finite && std::isfinite(q.mean) && std::isfinite(q.variance);
+    if (!finite) {
+      throw Error("the event's moments overflow at this impact: the model's [distributions] values lie far "
+                  "beyond what a fit gives (docs/model-format.md gives their bounds)");
+    }
   }
 };
 
@@ -281,6 +296,13 @@ EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
   }
   std::visit([](const auto& d) { cdf(d, 0.0); }, fr);  // checks the family's parameters, naming the bad one
   const SpeedVariable x = std::visit([](const auto& d) { return speed_variable(d); }, fr);
+  // Beyond the largest Fr the laws take, an impact's event has no bound (validate.hpp): a family with
+  // more than a negligible share of its impacts there is refused, not integrated.
+  const double beyond = 1.0 - std::visit([](const auto& d) { return cdf(d, detail::max_froude); }, fr);
+  if (!(beyond <= 1e-9)) {
+    throw Error("the impact speeds' distribution puts " + detail::format_number(beyond) +
+                " of its impacts above Fr = 1e4, the largest impact Froude number the laws take: narrow it");
+  }
   // Cut at the threshold at this angle, where a hinge has its kink, so that each piece is smooth and
   // Gauss-Legendre converges fast.
   const double e = detail::restitution(model_->data.rebound, detail::sin_impact_angle(theta));

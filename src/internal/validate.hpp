@@ -16,6 +16,15 @@ namespace splash::detail {
 inline constexpr double half_pi = std::numbers::pi / 2.0;
 inline constexpr double max_angle = half_pi * (1.0 + 1e-14);
 
+/// The grazing end of the angles taken, 1e-6 rad (6e-5 deg): Eq. 9's e_z = A_z / sin(theta) - B_z
+/// grows without bound as theta falls, and overflows below 1e-308.
+inline constexpr double min_angle = 1e-6;
+
+/// The largest impact Froude number taken, 1e4: saltation impacts lie below a few hundred (sand at
+/// 5 m/s: Fr = 100), and N_ej, which grows like Fr, stays a few thousand grains an impact, so that a
+/// sampled event fits in memory and its moments stay finite.
+inline constexpr double max_froude = 1e4;
+
 /// Shortest decimal text that reads back to the same double ("nan", "inf" for those).
 std::string format_number(double x);
 
@@ -26,8 +35,8 @@ std::string argument_name(std::string_view name, std::ptrdiff_t index);
 
 // Predicates that are false for NaN (every comparison with NaN is false) and combine with & rather
 // than && so that they compile without branches and batched loops vectorise.
-inline bool valid_froude(double fr) { return (fr >= 0.0) & (fr <= 1e300); }
-inline bool valid_angle(double theta) { return (theta > 0.0) & (theta <= max_angle); }
+inline bool valid_froude(double fr) { return (fr >= 0.0) & (fr <= max_froude); }
+inline bool valid_angle(double theta) { return (theta >= min_angle) & (theta <= max_angle); }
 inline bool valid_cohesion(double co) { return (co >= 0.0) & (co <= 1e300); }
 inline bool valid_liquid(double omega) { return (omega >= 0.0) & (omega < 1.0); }
 

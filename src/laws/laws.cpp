@@ -30,7 +30,7 @@ double ejecta_slope_cohesionless(const EjectaLaw& law, double e) {
 double ejecta_mean_linear(double n0, double fr, double fr_c) {
   if (!(n0 >= 0.0 && n0 <= 1e300)) detail::throw_invalid("n0", -1, n0, "the ejecta slope must be finite and >= 0");
   detail::check_froude(fr);
-  detail::check_froude(fr_c, "Fr_c");
+  detail::check_non_negative(fr_c, "Fr_c", "(a threshold Froude number)");
   return detail::linear_ejecta(n0, fr, fr_c);
 }
 
@@ -49,14 +49,14 @@ double ejecta_mean(const EjectaLaw& law, double n0, double fr, double fr_c) {
   check_onset_terms(law);
   if (!(n0 >= 0.0 && n0 <= 1e300)) detail::throw_invalid("n0", -1, n0, "the ejecta slope must be finite and >= 0");
   detail::check_froude(fr);
-  detail::check_froude(fr_c, "Fr_c");
+  detail::check_non_negative(fr_c, "Fr_c", "(a threshold Froude number)");
   return detail::ejecta_with_onset(law, n0, fr, fr_c);
 }
 
 double threshold_at_restitution(const EjectaLaw& law, double fr_c, double e) {
   check_onset_terms(law);
   if (!(e >= 0.0 && e <= 1.0)) detail::throw_invalid("e", -1, e, "a mean restitution coefficient must be in [0, 1]");
-  detail::check_froude(fr_c, "Fr_c");
+  detail::check_non_negative(fr_c, "Fr_c", "(a threshold Froude number)");
   return detail::threshold_at(law, fr_c, e);
 }
 

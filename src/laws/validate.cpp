@@ -18,7 +18,11 @@ std::string format_number(double x) {
 
 std::string argument_name(std::string_view name, std::ptrdiff_t index) {
   std::string out(name);
-  if (index >= 0) out += "[" + std::to_string(index) + "]";
+  if (index >= 0) {  // piecewise: GCC 12 misreads "[" + s + "]" here as an overlapping copy (-Wrestrict)
+    out += '[';
+    out += std::to_string(index);
+    out += ']';
+  }
   return out;
 }
 
@@ -27,13 +31,13 @@ void throw_invalid(std::string_view name, std::ptrdiff_t index, double value, st
 }
 
 void check_froude(double fr, std::string_view name, std::ptrdiff_t index) {
-  if (!valid_froude(fr)) throw_invalid(name, index, fr, "the impact Froude number must be finite and >= 0");
+  if (!valid_froude(fr)) throw_invalid(name, index, fr, "the impact Froude number must be in [0, 1e4]");
 }
 
 void check_angle(double theta, std::string_view name, std::ptrdiff_t index) {
   if (valid_angle(theta)) return;
   // Name the angle in degrees too: the commonest mistake is passing degrees where radians are expected.
-  const std::string rule = "the impact angle must be in (0, pi/2] radians, i.e. (0, 90] degrees (" +
+  const std::string rule = "the impact angle must be in [1e-6, pi/2] radians, i.e. [6e-5, 90] degrees (" +
                            format_number(theta * 180.0 / std::numbers::pi) + " deg given)";
   throw_invalid(name, index, theta, rule);
 }

@@ -145,6 +145,13 @@ expect_2 run missing.toml
 sed 's/repeats = 4/repeats = -1/' whole.toml > bad.toml
 expect_2 run bad.toml
 expect_2 run whole.toml            # results exist: needs --resume
+# A request beyond the campaign's bounds is refused while the file is read, in a 1 GB address space.
+sed 's/repeats = 4/repeats = 1000000000/' whole.toml > huge.toml
+status=0
+out=$( (ulimit -v 1000000; timeout 20 "$calibrate" run huge.toml) 2>&1 >/dev/null) || status=$?
+[[ $status -eq 2 ]] || fail "repeats = 1e9 exited $status, not 2: $out"
+[[ $out == *"impacts.repeats: must be <= 1000000"* ]] || fail "repeats = 1e9: $out"
+expect_2 fit whole -o nowhere/model.toml   # refused before the fit, not after it
 expect_2 fit nowhere -o x.toml
 expect_2 run --part 5/4 whole.toml
 expect_2 merge whole.toml --parts 3   # no parts were run

@@ -91,6 +91,27 @@ TEST(CampaignFile, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of(no_impacts).find("impacts: missing (required key)"), std::string::npos);
 }
 
+TEST(CampaignFile, RequestsBeyondItsBoundsAreRefusedWhileRead) {
+  const std::string base = tiny_campaign("x");
+  auto edit = [&](const std::string& from, const std::string& to) {
+    std::string t = base;
+    return t.replace(t.find(from), from.size(), to);
+  };
+  EXPECT_EQ(error_of(edit("repeats = 3", "repeats = 1000000000")), "c.toml:10: impacts.repeats: must be <= 1000000");
+  EXPECT_EQ(error_of(edit("width = 12.0", "width = 1e9")),
+            "c.toml:4: packing.width: value 1e+09 is out of range: must be in (0, 1e4] (d)");
+  EXPECT_EQ(error_of(edit("width = 12.0\nfill_height = 6.0", "width = 5000.0\nfill_height = 5000.0")),
+            "c.toml:4: packing.width: width x fill_height must be <= 1e6 d^2 (about a million grains)");
+  EXPECT_NE(error_of(edit("Fr = [20, 40]", "Fr = {from = 1, to = 1e9, step = 1e-3}"))
+                .find("impacts.Fr: the sweep gives more than 100000 values"),
+            std::string::npos);
+  // Each key within its bound, their product not: 2 angles x 50,000 Fr x 1,000 repeats.
+  EXPECT_NE(error_of(edit("Fr = [20, 40]\ntheta_deg = {from = 40, to = 90, step = 50}\nrepeats = 3",
+                          "Fr = {from = 1, to = 50000, step = 1}\ntheta_deg = {from = 40, to = 90, step = 50}\nrepeats = 1000"))
+                .find("the campaign asks for 1e+08 impacts (beds x Fr x theta x repeats), more than 1e7"),
+            std::string::npos);
+}
+
 TEST(CampaignFile, EveryShippedCampaignParsesAndPlans) {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(SPLASH_CAMPAIGNS_DIR)) {

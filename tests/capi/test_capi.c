@@ -86,7 +86,7 @@ static void test_error_paths(const char* models_dir) {
 
   splash_ejecta_result ej;
   CHECK(splash_ejecta_mean(m, -1.0, 10 * deg, 0, 0, &ej) == SPLASH_ERROR_INVALID_ARGUMENT);
-  CHECK(strcmp(last_error(), "Fr = -1 is invalid: the impact Froude number must be finite and >= 0") == 0);
+  CHECK(strcmp(last_error(), "Fr = -1 is invalid: the impact Froude number must be in [0, 1e4]") == 0);
   CHECK(splash_ejecta_mean(m, 20.0, 100.0, 0, 0, &ej) == SPLASH_ERROR_INVALID_ARGUMENT); /* degrees, not rad */
   CHECK(strstr(last_error(), "theta = 100 is invalid") != NULL);
   CHECK(splash_ejecta_mean(m, 20.0, 10 * deg, 0, 1.5, &ej) == SPLASH_ERROR_INVALID_ARGUMENT);
@@ -229,7 +229,8 @@ static void test_floating_point_guard(void) {
   CHECK(splash_model_open(NULL, SPLASH_RANGE_EXTRAPOLATE, &m) == SPLASH_OK);
   splash_ejecta_result ej;
   CHECK(splash_ejecta_mean(m, NAN, 10 * deg, 0, 0, &ej) == SPLASH_ERROR_INVALID_ARGUMENT);
-  CHECK(splash_ejecta_mean(m, 1e299, 10 * deg, 1e299, 0.5, &ej) == SPLASH_OK); /* huge but valid */
+  CHECK(splash_ejecta_mean(m, 1e4, 10 * deg, 1e299, 0.5, &ej) == SPLASH_OK); /* the largest Fr, a huge Co: valid */
+  CHECK(splash_ejecta_mean(m, 1e299, 10 * deg, 0, 0, &ej) == SPLASH_ERROR_INVALID_ARGUMENT);
   CHECK(splash_ejecta_mean(m, 30.0, 10 * deg, 1e-300, 1e-300, &ej) == SPLASH_OK);
   int traps = fegetexcept();
   CHECK((traps & (FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW)) == (FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW));

@@ -30,9 +30,10 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-CliRun splash(const std::string& args) {
+/// Runs the CLI with `args` through the shell, after `shell_prefix` (a ulimit, a timeout).
+CliRun splash(const std::string& args, const std::string& shell_prefix = "") {
   const std::string base = testing::TempDir() + "splash_cli_" + std::to_string(getpid());
-  const std::string cmd = std::string(SPLASH_CLI) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  const std::string cmd = shell_prefix + std::string(SPLASH_CLI) + " " + args + " >" + base + ".out 2>" + base + ".err";
   const int raw = std::system(cmd.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -134,14 +135,16 @@ void PrintTo(const BadInput& b, std::ostream* os) { *os << "'" << b.args << "'";
 
 class CliBadInput : public testing::TestWithParam<BadInput> {};
 
-TEST_P(CliBadInput, OneLineOnStderrAndExitTwo) {
-  const CliRun r = splash(GetParam().args);
-  EXPECT_EQ(r.status, 2) << GetParam().args;
+/// Exit 2, nothing on stdout, and one line on stderr that holds the expected message.
+void expect_refused(const CliRun& r, const BadInput& input) {
+  EXPECT_EQ(r.status, 2) << input.args << ": " << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_EQ(r.err.rfind("splash: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(input.message), std::string::npos) << r.err;
 }
+
+TEST_P(CliBadInput, OneLineOnStderrAndExitTwo) { expect_refused(splash(GetParam().args), GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(
     EveryKind, CliBadInput,
@@ -174,6 +177,24 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"moments --fr-distribution lognormal:3,x:0.3 --theta 10", "'x' is not a number"},
                     BadInput{"moments --fr 20 --fr-distribution exponential:20 --theta 10", "not both"},
                     BadInput{"", "subcommand"}));
+
+// Inputs that are accepted by type but would take without bound: each is refused before any work,
+// within a 1 GB address space (a killed or timed-out run would give a status other than 2).
+class CliResourceBound : public testing::TestWithParam<BadInput> {};
+
+TEST_P(CliResourceBound, RefusedAtOnceUnderAGigabyte) {
+  expect_refused(splash(GetParam().args, "ulimit -v 1000000; timeout 20 "), GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryEntry, CliResourceBound,
+    testing::Values(BadInput{"sample --fr 1e12 --theta 12 -n 1", "Fr[0] = 1e+12 is invalid: the impact Froude number must be in [0, 1e4]"},
+                    BadInput{"sample --fr 1e20 --theta 12 -n 1 --model dem2d-moist", "must be in [0, 1e4]"},
+                    BadInput{"eval --fr 0:9999999:1 --theta 1:90:1", "the sweeps combine into 9e+08 rows, more than the 1000000"},
+                    BadInput{"moments --fr 1:1000:1 --theta 1:90:1 --co 0:11:1", "combine into 1080000 rows"},
+                    BadInput{"moments --fr 1e250 --theta 12", "Fr = 1e+250 is invalid"},
+                    BadInput{"moments --fr-distribution lognormal:3.4:40 --theta 12", "of its impacts above Fr = 1e4"},
+                    BadInput{"eval --fr 20 --theta 1e-5", "in [6e-5, 90]"}));
 
 /// The numbers of one CSV line (a field that is not a number reads as NaN).
 std::vector<double> csv_numbers(const std::string& line) {

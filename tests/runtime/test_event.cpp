@@ -610,6 +610,49 @@ TEST(Event, ErrorsNameTheProblem) {
   EXPECT_THROW(bed.moments(splash::TruncatedNormal{20.0, 5.0, -1.0, 100.0}, 0.3), splash::Error);
 }
 
+TEST(Event, TheLargestImpactsTakenGiveFiniteMomentsAndEventsThatFitInMemory) {
+  // Fr <= 1e4 and theta >= 1e-6 rad (validate.hpp) bound every event: N_ej grows like Fr, so the
+  // count stays a few thousand grains, and e_z = A_z / sin(theta) - B_z stays finite.
+  constexpr double max_fr = 1e4, min_theta = 1e-6;
+  for (const auto& shipped : models_with_distributions()) {
+    SCOPED_TRACE(shipped.name());
+    const splash::Model model = shipped.with_range_policy(splash::RangePolicy::extrapolate);
+    for (const splash::Bed& bed : {model.bed(0.0, 0.0), model.bed(1000.0, 0.01)}) {
+      for (double theta : {min_theta, 12.0 * deg, 90.0 * deg}) {
+        const splash::EventMoments m = bed.moments(max_fr, theta);  // throws if any moment overflowed
+        EXPECT_LT(m.ejecta_count.mean + 10.0 * std::sqrt(m.ejecta_count.variance), 1e5) << theta;
+        splash::Generator g(3);
+        EXPECT_LT(bed.sample(max_fr, theta, g).ejecta.size(), 100000u) << theta;
+      }
+      splash::Generator g(3);
+      EXPECT_THROW(bed.sample(std::nextafter(max_fr, 2.0 * max_fr), 0.3, g), splash::Error);
+      EXPECT_THROW(bed.sample(20.0, std::nextafter(min_theta, 0.0), g), splash::Error);
+    }
+    EXPECT_TRUE(std::isfinite(model.rebound(min_theta).e_z));
+  }
+}
+
+TEST(Event, MomentsThatWouldOverflowAreAnErrorAndSoIsASpeedDistributionBeyondTheLargestFr) {
+  std::string huge_speeds = test_model;
+  huge_speeds.replace(huge_speeds.find("ln_speed = [0.8,"), 16, "ln_speed = [700.0,");
+  const splash::Bed overflowing = splash::Model::from_toml(huge_speeds, "huge.toml").bed(0.0, 0.0);
+  try {
+    overflowing.moments(40.0, 0.3);
+    FAIL() << "moments of a mean ejection speed of e^700 were returned";
+  } catch (const splash::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the event's moments overflow"), std::string::npos) << e.what();
+  }
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  EXPECT_NO_THROW(bed.moments(splash::LogNormal{std::log(30.0), 0.3}, 0.3));
+  try {
+    bed.moments(splash::LogNormal{std::log(30.0), 40.0}, 0.3);
+    FAIL() << "a log-normal with sigma = 40 was integrated";
+  } catch (const splash::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("of its impacts above Fr = 1e4, the largest impact Froude number the laws take"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Event, ModelFilesWithBrokenDistributionsAreRefused) {
   expect_each_edit_refused(
       test_model,

@@ -44,7 +44,7 @@ TEST(ReboundLaw, AnglesOutsideTheDomainNameTheArgumentAndRange) {
   } catch (const splash::Error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("theta = 1.658"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("(0, pi/2] radians"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("[1e-6, pi/2] radians"), std::string::npos) << msg;
     EXPECT_NE(msg.find("95 deg given"), std::string::npos) << msg;
   }
   EXPECT_THROW(splash::restitution_mean(paper_rebound, 0.0), splash::Error);

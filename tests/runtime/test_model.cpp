@@ -89,7 +89,7 @@ TEST(Model, BatchedErrorNamesTheElement) {
     bed.ejecta(4, fr.data(), theta.data(), out.data());
     FAIL() << "a negative Froude number was accepted";
   } catch (const splash::Error& e) {
-    EXPECT_STREQ(e.what(), "Fr[2] = -4 is invalid: the impact Froude number must be finite and >= 0");
+    EXPECT_STREQ(e.what(), "Fr[2] = -4 is invalid: the impact Froude number must be in [0, 1e4]");
   }
   fr[2] = 40.0;
   theta[3] = std::nan("");

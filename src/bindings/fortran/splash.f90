@@ -1,6 +1,6 @@
 ! Fortran interface to the splash runtime library: a module over the C API (include/splash/splash.h)
 ! through iso_c_binding, with no name-mangling tricks. Units and conventions are the C API's: Fr =
-! V / sqrt(g d); theta in radians from the horizontal, (0, pi/2]; Co = F_c^max / (m g); Omega a mass
+! V / sqrt(g d) in [0, 1e4]; theta in radians from the horizontal, [1e-6, pi/2]; Co = F_c^max / (m g); Omega a mass
 ! fraction in [0, 1). Every procedure returns a status (SPLASH_OK = 0 on success); on error,
 ! splash_error_message() says what was wrong (argument, value, valid range). The library masks
 ! floating-point traps inside every call, so a host built with -ffpe-trap=invalid,zero,overflow gets a
