@@ -230,7 +230,7 @@ CampaignSpec load_campaign(const std::string& path) {
 CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
   toml::table root_table;
   try {
-    root_table = toml::parse(text, path);
+    root_table = splash::detail::parse_toml(text, path);
   } catch (const toml::parse_error& err) {
     throw CampaignError(path, static_cast<int>(err.source().begin.line), "", "not valid TOML: " + std::string(err.description()));
   }

@@ -85,7 +85,7 @@ RunManifest read_manifest(const std::string& folder) {
   }
   toml::table table;
   try {
-    table = toml::parse(common::file_text(path), path);
+    table = splash::detail::parse_toml(common::file_text(path), path);
   } catch (const toml::parse_error& err) {
     throw ResultsError(path, static_cast<int>(err.source().begin.line), "", "not valid TOML: " + std::string(err.description()));
   }

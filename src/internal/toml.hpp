@@ -10,4 +10,64 @@
 #define TOML_FLOAT_CHARCONV 1
 #include <toml++/toml.h>
 
+#include <string>
+#include <string_view>
+
+namespace splash::detail {
+
+/// The line of the first byte beyond ASCII that lies outside every string and comment, or 0. TOML
+/// allows such bytes only inside strings and comments; toml++ 3.3.0 (Debian's) reaches undefined
+/// behaviour on one in a bare key instead of reporting it, so the project looks first.
+inline int line_of_non_ascii_outside_strings(std::string_view text) {
+  enum class In { code, comment, basic, literal, multiline_basic, multiline_literal } in = In::code;
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool triple = i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c;  // """ or '''
+    if (c == '\n') {
+      ++line;
+      if (in == In::comment) in = In::code;
+      continue;
+    }
+    switch (in) {
+      case In::code:
+        if (static_cast<unsigned char>(c) >= 0x80) return line;
+        if (c == '#') in = In::comment;
+        else if (c == '"') in = triple ? (i += 2, In::multiline_basic) : In::basic;
+        else if (c == '\'') in = triple ? (i += 2, In::multiline_literal) : In::literal;
+        break;
+      case In::comment: break;
+      case In::basic:
+        if (c == '\\') ++i;  // an escape: the next character is the string's
+        else if (c == '"') in = In::code;
+        break;
+      case In::literal:
+        if (c == '\'') in = In::code;
+        break;
+      case In::multiline_basic:
+        if (c == '\\') ++i;
+        else if (triple && c == '"') in = (i += 2, In::code);
+        break;
+      case In::multiline_literal:
+        if (triple && c == '\'') in = (i += 2, In::code);
+        break;
+    }
+  }
+  return 0;
+}
+
+/// toml::parse of `text` read from `origin`, after refusing, as toml::parse_error, what toml++ does
+/// not handle safely (above). Every TOML file the project reads goes through it.
+inline toml::table parse_toml(std::string_view text, std::string_view origin) {
+  if (const int line = line_of_non_ascii_outside_strings(text)) {
+    const toml::source_position at{static_cast<toml::source_index>(line), 1};
+    throw toml::parse_error("a character beyond ASCII outside a string or comment (a bare key is ASCII letters, "
+                            "digits, '_' and '-'; quote any other key)",
+                            at, std::make_shared<const std::string>(origin));
+  }
+  return toml::parse(text, origin);
+}
+
+}  // namespace splash::detail
+
 #endif

@@ -162,20 +162,29 @@ std::optional<CohesionLaw> read_cohesion(ModelReader& root, int schema) {
 }
 
 /// A linear predictor: an array [c0, c_ln_Fr, c_sin_theta] or [c0, c_ln_Fr, c_sin_theta, c_cohesion]
-/// of finite numbers (three: no dependence on the bed's cohesion).
-LinearPredictor read_predictor(ModelReader& reader, std::string_view key) {
+/// (three: no dependence on the bed's cohesion), each coefficient in [-limit, limit].
+LinearPredictor read_predictor(ModelReader& reader, std::string_view key, double limit) {
   const toml::node& node = reader.require(key);
   const toml::array* array = node.as_array();
   if (!array || (array->size() != 3 && array->size() != 4)) {
     reader.fail(&node, key, "expected an array of three or four numbers [c0, c_ln_Fr, c_sin_theta(, c_cohesion)]");
   }
+  const auto within = [limit](double x) { return std::fabs(x) <= limit; };
+  const std::string rule = "in [-" + detail::format_number(limit) + ", " + detail::format_number(limit) + "]";
   LinearPredictor p;
-  p.c0 = reader.check_number(*array->get(0), key, any_finite, "finite");
-  p.c_ln_fr = reader.check_number(*array->get(1), key, any_finite, "finite");
-  p.c_sin = reader.check_number(*array->get(2), key, any_finite, "finite");
-  if (array->size() == 4) p.c_cohesion = reader.check_number(*array->get(3), key, any_finite, "finite");
+  p.c0 = reader.check_number(*array->get(0), key, within, rule);
+  p.c_ln_fr = reader.check_number(*array->get(1), key, within, rule);
+  p.c_sin = reader.check_number(*array->get(2), key, within, rule);
+  if (array->size() == 4) p.c_cohesion = reader.check_number(*array->get(3), key, within, rule);
   return p;
 }
+
+// Bounds of the [distributions] values: each far beyond what a fit gives (docs/model-format.md), so that
+// a typo such as ln_speed = 1e308 is refused with its line rather than sampling nothing.
+constexpr double logit_limit = 1e3;        // a rebound probability's logit coefficients
+constexpr double angle_limit_deg = 1e4;    // an angle predictor's coefficients
+constexpr double ln_speed_limit = 20.0;    // e^20 sqrt(g d): no grain is that fast
+bool in_closed(double x, double lo, double hi) { return x >= lo && x <= hi; }
 
 const std::initializer_list<std::string_view> rebound_distribution_keys = {"probability_logit", "e_cv", "angle_deg",
                                                                            "angle_sd_deg", "e_angle_correlation"};
@@ -189,10 +198,10 @@ EventLaws read_event_laws(ModelReader& root, ModelReader& reader) {
   EventLaws laws;
   {
     ModelReader rebound(root.origin(), *reader.subtable("rebound", true), "distributions.rebound");
-    laws.rebound_logit = read_predictor(rebound, "probability_logit");
-    laws.e_cv = rebound.number("e_cv", positive, "> 0");
-    laws.rebound_angle_deg = read_predictor(rebound, "angle_deg");
-    laws.rebound_angle_sd_deg = rebound.number("angle_sd_deg", positive, "> 0");
+    laws.rebound_logit = read_predictor(rebound, "probability_logit", logit_limit);
+    laws.e_cv = rebound.number("e_cv", [](double x) { return x > 0.0 && x <= 10.0; }, "in (0, 10]");
+    laws.rebound_angle_deg = read_predictor(rebound, "angle_deg", angle_limit_deg);
+    laws.rebound_angle_sd_deg = rebound.number("angle_sd_deg", [](double x) { return x > 0.0 && x <= 1e3; }, "in (0, 1000] degrees");
     laws.e_angle_correlation = rebound.number("e_angle_correlation", correlation, "in (-1, 1)");
     rebound.reject_unknown(rebound_distribution_keys);
   }
@@ -203,19 +212,18 @@ EventLaws read_event_laws(ModelReader& root, ModelReader& reader) {
       laws.count = CountFamily::poisson;
     } else if (count == "negative_binomial") {
       laws.count = CountFamily::negative_binomial;
-      laws.count_shape = ejecta.number("count_shape", positive, "> 0");
+      laws.count_shape = ejecta.number("count_shape", [](double x) { return x > 0.0 && x <= 1e12; }, "in (0, 1e12]");
     } else {
       ejecta.fail(ejecta.find("count"), "count",
                   "unknown count family \"" + count + "\" (expected poisson or negative_binomial)");
     }
-    laws.ln_speed = read_predictor(ejecta, "ln_speed");
-    laws.ln_speed_sd = ejecta.number("ln_speed_sd", positive, "> 0");
-    laws.ejection_angle_deg = read_predictor(ejecta, "angle_deg");
-    laws.ejection_angle_sd_deg = ejecta.number("angle_sd_deg", positive, "> 0");
+    laws.ln_speed = read_predictor(ejecta, "ln_speed", ln_speed_limit);
+    laws.ln_speed_sd = ejecta.number("ln_speed_sd", [](double x) { return in_closed(x, 1e-6, 10.0); }, "in [1e-6, 10]");
+    laws.ejection_angle_deg = read_predictor(ejecta, "angle_deg", angle_limit_deg);
+    laws.ejection_angle_sd_deg = ejecta.number("angle_sd_deg", [](double x) { return x > 0.0 && x <= 1e3; }, "in (0, 1000] degrees");
     laws.speed_angle_correlation = ejecta.number("speed_angle_correlation", correlation, "in (-1, 1)");
     if (ejecta.find("rise")) {
-      laws.ejecta_rise = ejecta.number("rise", [](double x) { return x >= 0.0 && std::isfinite(x); },
-                                       "finite and >= 0 (grain diameters)");
+      laws.ejecta_rise = ejecta.number("rise", [](double x) { return in_closed(x, 0.0, 1000.0); }, "in [0, 1000] (grain diameters)");
     }
     ejecta.reject_unknown(laws.count == CountFamily::poisson ? poisson_ejecta_distribution_keys : ejecta_distribution_keys);
   }
@@ -408,7 +416,7 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
 ModelData parse_model(std::string_view text, const std::string& origin) {
   toml::table root_table;
   try {
-    root_table = toml::parse(text, origin);
+    root_table = detail::parse_toml(text, origin);
   } catch (const toml::parse_error& err) {
     throw ModelFileError(origin, static_cast<int>(err.source().begin.line), "",
                          "not valid TOML: " + std::string(err.description()));

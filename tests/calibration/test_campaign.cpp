@@ -87,6 +87,8 @@ TEST(CampaignFile, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of(edit("step = 50", "step = 0")).find("impacts.theta_deg.step: value 0 is out of range"), std::string::npos);
   EXPECT_NE(error_of(edit("splash-campaign/1", "splash-campaign/2")).find("c.toml:1: schema: unknown schema"), std::string::npos);
   EXPECT_NE(error_of(edit("spread = 2.0", "spread = 5.0")).find("impacts.spread: leaves less than 2 d to the walls"), std::string::npos);
+  EXPECT_NE(error_of(edit("seed = 5", "s\u00e9ed = 5")).find("c.toml:6: not valid TOML: a character beyond ASCII outside a string"),
+            std::string::npos);  // refused before toml++, which 3.3.0 would take to undefined behaviour
   std::string no_impacts = base.substr(0, base.find("[impacts]"));
   EXPECT_NE(error_of(no_impacts).find("impacts: missing (required key)"), std::string::npos);
 }

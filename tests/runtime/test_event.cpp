@@ -633,12 +633,15 @@ TEST(Event, TheLargestImpactsTakenGiveFiniteMomentsAndEventsThatFitInMemory) {
 }
 
 TEST(Event, MomentsThatWouldOverflowAreAnErrorAndSoIsASpeedDistributionBeyondTheLargestFr) {
+  // Every coefficient within its bound (ln_speed's: 20), the bed beyond any the model was fitted on:
+  // the cohesion covariate of Co = 1e300 is 690, and e^(20 x 690) overflows.
   std::string huge_speeds = test_model;
-  huge_speeds.replace(huge_speeds.find("ln_speed = [0.8,"), 16, "ln_speed = [700.0,");
-  const splash::Bed overflowing = splash::Model::from_toml(huge_speeds, "huge.toml").bed(0.0, 0.0);
+  const std::string ln_speed = "ln_speed = [0.8, 0.15, -0.2]";
+  huge_speeds.replace(huge_speeds.find(ln_speed), ln_speed.size(), "ln_speed = [0.8, 0.15, -0.2, 20.0]");
+  const splash::Model model = splash::Model::from_toml(huge_speeds, "huge.toml").with_range_policy(splash::RangePolicy::extrapolate);
   try {
-    overflowing.moments(40.0, 0.3);
-    FAIL() << "moments of a mean ejection speed of e^700 were returned";
+    model.bed(1e300, 0.5).moments(40.0, 0.3);
+    FAIL() << "moments of a mean ejection speed of e^13800 were returned";
   } catch (const splash::Error& e) {
     EXPECT_NE(std::string(e.what()).find("the event's moments overflow"), std::string::npos) << e.what();
   }
@@ -665,6 +668,14 @@ TEST(Event, ModelFilesWithBrokenDistributionsAreRefused) {
           {"count_shape = 6.0\n", "", "count_shape"},
           {"e_cv = 0.3", "e_cv = 0.3\nspread = 1", "unknown key"},
           {"speed_angle_correlation = -0.4", "speed_angle_correlation = -0.4\nrise = -1.0", "rise"},
+          // Values far beyond any fit, each refused with its line (issue reproducers):
+          {"ln_speed = [0.8, 0.15, -0.2]", "ln_speed = [1e308, 0.15, -0.2]", "distributions.ejecta.ln_speed: value 1e+308 is out of range: must be in [-20, 20]"},
+          {"speed_angle_correlation = -0.4", "speed_angle_correlation = -0.4\nrise = 1e300", "must be in [0, 1000] (grain diameters)"},
+          {"angle_sd_deg = 30.0\ne_angle", "angle_sd_deg = 1e300\ne_angle", "must be in (0, 1000] degrees"},
+          {"ln_speed_sd = 0.5", "ln_speed_sd = 1e-300", "must be in [1e-6, 10]"},
+          {"e_cv = 0.3", "e_cv = 1e9", "must be in (0, 10]"},
+          {"count_shape = 6.0", "count_shape = 1e300", "must be in (0, 1e12]"},
+          {"probability_logit = [-4.0, 2.5, -1.5]", "probability_logit = [-4.0, 2e3, -1.5]", "must be in [-1000, 1000]"},
           {"[distributions.rebound]", "[distributions]\nfamily = \"dem\"\n[distributions.rebound]", "unknown distribution family"},
       });
 }

@@ -6,6 +6,7 @@
 
 #include <regex>
 #include <string>
+#include <tuple>
 
 namespace {
 
@@ -103,6 +104,22 @@ TEST(ModelFile, SlopeBreakOfItsOwnIsRead) {
 TEST(ModelFile, BadTomlNamesFileAndLine) {
   const std::string err = load_error(edited("A = 0.9", "A = = 0.9"));
   EXPECT_TRUE(std::regex_search(err, std::regex("^models/test.toml:15: not valid TOML"))) << err;
+}
+
+TEST(ModelFile, ABareKeyBeyondAsciiIsRefusedWithItsLineWhereverItStands) {
+  // toml++ 3.3.0 reaches undefined behaviour on such a key (fixed upstream after it): the project
+  // refuses it before parsing (src/internal/toml.hpp), so the error does not depend on the compiler.
+  for (const auto& [from, to, line] : {std::tuple{"A = 0.9", "A\u00e9 = 0.9", 15}, std::tuple{"k_n = 2e5", "\u00b5 = 2e5", 12},
+                                       std::tuple{"[rebound]", "[r\u00e9bound]", 14}}) {
+    const std::string err = load_error(edited(from, to));
+    EXPECT_TRUE(std::regex_search(err, std::regex("^models/test.toml:" + std::to_string(line) + ": not valid TOML: a character beyond ASCII")))
+        << to << ": " << err;
+  }
+  // Beyond ASCII where TOML allows it: in strings of each kind, quoted keys and comments.
+  EXPECT_EQ(load_error(edited("description = \"a test model\"", "description = \"Ralaiarisoa, P\u00e9rez \\\" \u00e9\" # \u00e9")), "");
+  EXPECT_EQ(load_error(edited("campaign_sha256 = \"abc\"", "\"caf\u00e9\" = 'd\u00e9j\u00e0'\nnote = \"\"\"\u00e9 \"\" \u00e9\"\"\"\nlit = \'\'\'\u00e9\'\'\'")), "");
+  EXPECT_NE(load_error(edited("campaign_sha256 = \"abc\"", "note = \"\"\"\u00e9\"\"\"\n\u00e9 = 1")).find("test.toml:10: not valid TOML: a character beyond ASCII"),
+            std::string::npos);
 }
 
 TEST(ModelFile, MissingKeyNamesTableLineAndKey) {
