@@ -41,6 +41,7 @@ add_library(splash_objects OBJECT
   events/comsalt_bound.cpp
   model/model_file.cpp
   model/model_writer.cpp
+  model/toml_writer.cpp
   model/model.cpp
   model/uncertainty_bands.cpp
   c_api/c_api.cpp

@@ -1,7 +1,8 @@
-// Writes model files (docs/model-format.md) with toml++: the one writer of the format that
-// model_file.cpp reads. Sections come in the reader's order, each written by toml++ (keys sorted).
+// Writes model files (docs/model-format.md): the one writer of the format that model_file.cpp reads.
+// Sections come in the reader's order, each a toml++ table written as text by toml_writer (keys sorted).
 #include "model_contents.hpp"
 #include "toml.hpp"
+#include "toml_writer.hpp"
 
 #include <map>
 #include <sstream>
@@ -145,9 +146,9 @@ toml::table band_table(const UncertaintyBand& b) {
                      {"e_z_spread", b.e_z_spread}};
 }
 
-/// One top-level section, as toml++ writes a table of one key.
+/// One top-level section: a table of one key.
 void section(std::ostream& out, const char* key, toml::table table) {
-  out << "\n" << toml::table{{key, std::move(table)}} << "\n";
+  out << "\n" << toml_text(toml::table{{key, std::move(table)}}) << "\n";
 }
 
 }  // namespace
@@ -155,8 +156,8 @@ void section(std::ostream& out, const char* key, toml::table table) {
 std::string write_model_toml(const ModelContents& m) {
   std::ostringstream out;
   const std::string_view schema = needs_schema_v2(m.ejecta, m.cohesion, m.band.has_value()) ? model_schema_v2 : model_schema_v1;
-  out << toml::table{{"schema", std::string(schema)}} << "\n" << toml::table{{"name", m.name}} << "\n";
-  if (!m.description.empty()) out << toml::table{{"description", m.description}} << "\n";
+  out << toml_text(toml::table{{"schema", std::string(schema)}}) << "\n" << toml_text(toml::table{{"name", m.name}}) << "\n";
+  if (!m.description.empty()) out << toml_text(toml::table{{"description", m.description}}) << "\n";
   section(out, "source", source_table(m));
   section(out, "rebound", toml::table{{"A", m.rebound.A}, {"B", m.rebound.B}, {"A_z", m.rebound.A_z}, {"B_z", m.rebound.B_z}});
   section(out, "ejecta", ejecta_table(m.ejecta));
@@ -179,9 +180,7 @@ std::string provenance_text(const ProvenanceValue& value) {
   if (const auto* s = std::get_if<std::string>(&value)) return *s;
   toml::table t;
   insert_value(t, "v", value);
-  std::ostringstream os;
-  t["v"].visit([&](auto&& node) { os << node; });
-  return os.str();
+  return toml_value_text(*t.get("v"));
 }
 
 }  // namespace splash::detail

@@ -3,6 +3,7 @@
 // value for value; only comments and layout differ), and loads as the same model.
 #include "model_contents.hpp"
 #include "toml.hpp"
+#include "toml_writer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,6 +71,38 @@ TEST(ModelWriter, EveryShippedModelWritesBackWhatItsFileSays) {
     EXPECT_EQ(again.range.theta.hi, data.range.theta.hi);
   }
   EXPECT_GE(models, 5);
+}
+
+TEST(ModelWriter, ACalibratedModelFileIsExactlyWhatTheWriterWrites) {
+  // The files splash-calibrate wrote (their [source] kind is "calibration"), byte for byte: what
+  // makes a refit from the committed results reproduce them (tests/calibration/test_refit_shipped.sh).
+  int calibrated = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SPLASH_MODELS_DIR)) {
+    const std::string original = slurp(entry.path());
+    if (entry.path().extension() != ".toml" || original.find("\nkind = 'calibration'\n") == std::string::npos) continue;
+    ++calibrated;
+    EXPECT_EQ(splash::detail::write_model_toml(splash::detail::read_model_toml(original, "m.toml")), original)
+        << entry.path();
+  }
+  EXPECT_GE(calibrated, 2);
+}
+
+TEST(ModelWriter, ArraysOfSmallAndHugeNumbersAreLaidOutByTheirWidth) {
+  // toml++ 3.3.0's own formatter estimates a float's width from log10 cast to unsigned, undefined
+  // for |x| < 0.1; the project's writer (toml_writer.hpp) measures the text it writes.
+  toml::table t{{"small", toml::array{1e-300, 2.0}}, {"tiny", toml::array{5e-324, -1e-5}},
+                {"matrix", toml::array{toml::array{1e-6, 0.0}, toml::array{0.0, 1e6}}}};
+  t.insert("long", toml::array{});
+  for (int i = 0; i < 12; ++i) t["long"].as_array()->push_back(0.123456789012 + i);
+  EXPECT_EQ(splash::detail::toml_text(t),
+            "long = [\n    0.123456789012,\n    1.123456789012,\n    2.123456789012,\n    3.123456789012,\n"
+            "    4.123456789012,\n    5.123456789012,\n    6.123456789012,\n    7.123456789012,\n    8.123456789012,\n"
+            "    9.123456789012,\n    10.123456789012,\n    11.123456789012\n]\n"
+            "matrix = [\n    [ 1e-06, 0.0 ],\n    [ 0.0, 1e+06 ]\n]\n"
+            "small = [ 1e-300, 2.0 ]\ntiny = [ 5e-324, -1e-05 ]");
+  const toml::table back = toml::parse(splash::detail::toml_text(t));
+  EXPECT_EQ(*back["tiny"][0].value<double>(), 5e-324);
+  EXPECT_EQ(*back["long"][11].value<double>(), 11.123456789012);
 }
 
 TEST(ModelWriter, NumbersAreWrittenExactly) {
