@@ -30,6 +30,19 @@ int32_t copy_string(const std::string& text, char* buf, int32_t size, int32_t* l
   return n < text.size() ? SPLASH_ERROR_BUFFER_TOO_SMALL : SPLASH_OK;
 }
 
+/// copy_string for a name: a failure also says why in the error message (splash_last_error's own
+/// copy must not, or reading a message in pieces would overwrite it).
+int32_t copy_name(const std::string& name, char* buf, int32_t size, int32_t* length) {
+  const int32_t status = copy_string(name, buf, size, length);
+  if (status == SPLASH_ERROR_INVALID_ARGUMENT) {
+    last_error = "size = " + std::to_string(size) + " is invalid: a buffer's size must be >= 0";
+  } else if (status == SPLASH_ERROR_BUFFER_TOO_SMALL) {
+    last_error = "the buffer of " + std::to_string(size) + " bytes is too small for the name '" + name + "' (" +
+                 std::to_string(name.size() + 1) + " bytes with its terminating zero); it holds the name's start";
+  }
+  return status;
+}
+
 splash::RangePolicy to_policy(int32_t policy) {
   switch (policy) {
     case SPLASH_RANGE_ERROR: return splash::RangePolicy::error;
@@ -75,7 +88,7 @@ int32_t splash_builtin_model_name(int32_t index, char* buf, int32_t size, int32_
     }
     name = names[static_cast<std::size_t>(index)];
   });
-  return status == SPLASH_OK ? copy_string(name, buf, size, length) : status;
+  return status == SPLASH_OK ? copy_name(name, buf, size, length) : status;
 }
 
 int32_t splash_model_open(const char* name_or_path, int32_t range_policy, splash_model** model) {
@@ -97,7 +110,7 @@ int32_t splash_model_free(splash_model* model) {
 int32_t splash_model_name(const splash_model* model, char* buf, int32_t size, int32_t* length) {
   std::string name;
   const int32_t status = guarded([&] { name = require(model, "model").model.name(); });
-  return status == SPLASH_OK ? copy_string(name, buf, size, length) : status;
+  return status == SPLASH_OK ? copy_name(name, buf, size, length) : status;
 }
 
 int32_t splash_rebound_mean(const splash_model* model, double theta, double* e, double* e_z) {

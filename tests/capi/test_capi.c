@@ -39,6 +39,12 @@ static void test_default_model(void) {
   int32_t len = 0;
   CHECK(splash_model_name(m, name, (int32_t)sizeof name, &len) == SPLASH_OK);
   CHECK(strcmp(name, "ralaiarisoa2022") == 0 && len == 15);
+  /* A name that does not fit, or a negative size: an error status with a message that says why. */
+  char short_name[4];
+  CHECK(splash_model_name(m, short_name, (int32_t)sizeof short_name, &len) == SPLASH_ERROR_BUFFER_TOO_SMALL && len == 15);
+  CHECK(strcmp(short_name, "ral") == 0 && strstr(last_error(), "the buffer of 4 bytes is too small for the name 'ralaiarisoa2022'"));
+  CHECK(splash_builtin_model_name(0, name, -1, &len) == SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(strcmp(last_error(), "size = -1 is invalid: a buffer's size must be >= 0") == 0);
 
   double e = 0, e_z = 0;
   CHECK(splash_rebound_mean(m, 10 * deg, &e, &e_z) == SPLASH_OK);
