@@ -24,6 +24,7 @@ option(SPLASH_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/ben
 option(SPLASH_FORTRAN "Build and install the Fortran module (needs a Fortran compiler: gfortran)" ON)
 option(SPLASH_PYTHON "Install the Python package (ctypes over the C API; needs python3-numpy to use)" ON)
 option(SPLASH_TEST_INSTALL "Test the installed copy with find_package and pkg-config consumers" ON)
+option(SPLASH_FUZZ "Link tests/fuzz with libFuzzer (clang; tests/fuzz/fuzz.sh sets this up with ASan and UBSan)" OFF)
 
 if(SPLASH_FORTRAN)
   enable_language(Fortran)

@@ -108,14 +108,17 @@ endif()
 
 # ---- the CLI ----------------------------------------------------------------------------------------
 find_package(CLI11 CONFIG REQUIRED)
+# The parsers of the CLI's value flags (sweeps, speed distributions): a library of their own so that
+# the fuzzing harness (tests/fuzz) drives exactly what the CLI runs.
+add_library(splash_cli_values STATIC cli/sweep.cpp cli/speed_distribution.cpp)
+target_link_libraries(splash_cli_values PUBLIC splash::splash_static splash::internal)
 add_executable(splash_cli
   cli/main.cpp
-  cli/sweep.cpp
   cli/table_writer.cpp
   cli/impact_options.cpp
   cli/eval_command.cpp
   cli/models_command.cpp
   cli/sample_command.cpp
   cli/moments_command.cpp)
-target_link_libraries(splash_cli PRIVATE splash::splash_static splash::internal CLI11::CLI11)
+target_link_libraries(splash_cli PRIVATE splash_cli_values splash::splash_static splash::internal CLI11::CLI11)
 set_target_properties(splash_cli PROPERTIES OUTPUT_NAME splash)

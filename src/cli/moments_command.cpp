@@ -2,7 +2,7 @@
 // over a distribution of impact Froude numbers.
 #include "commands.hpp"
 #include "impact_options.hpp"
-#include "sweep.hpp"
+#include "speed_distribution.hpp"
 #include "table_writer.hpp"
 #include "validate.hpp"  // format_number: the shortest text that reads back to the same double
 
@@ -22,50 +22,6 @@ struct MomentsOptions {
   std::string fr_distribution;  // FAMILY:a[:b]; replaces --fr
   std::string format = "table";
 };
-
-/// A distribution of impact Froude numbers and its label for the table's first column.
-struct LabelledSpeeds {
-  std::string label;
-  ImpactSpeeds speeds;
-};
-
-/// "lognormal:MU:SIGMA" (of ln Fr), "truncated_normal:MU:SIGMA" (on Fr >= 0) or "exponential:MEAN";
-/// each parameter one number or a comma list, giving every combination (a table over, say, the mean
-/// impact speed).
-std::vector<LabelledSpeeds> parse_speeds(const std::string& text) {
-  std::vector<std::string> fields;
-  for (std::size_t start = 0;;) {
-    const auto colon = text.find(':', start);
-    fields.push_back(text.substr(start, colon - start));
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
-  const std::string family = fields.front();
-  std::vector<std::vector<double>> values;  // each parameter's list (fields hold no ':', so no ranges)
-  for (std::size_t i = 1; i < fields.size(); ++i) values.push_back(parse_sweep(fields[i], "--fr-distribution"));
-  const std::size_t n = family == "exponential" ? 1 : 2;
-  if (family != "lognormal" && family != "truncated_normal" && family != "exponential") {
-    throw Error("--fr-distribution " + text + ": unknown family '" + family +
-                "' (expected lognormal:MU:SIGMA, truncated_normal:MU:SIGMA or exponential:MEAN)");
-  }
-  if (values.size() != n) {
-    throw Error("--fr-distribution " + text + ": " + family + " takes " + std::to_string(n) + " parameter" +
-                (n > 1 ? "s" : "") + " after the family, separated by ':' (each a number or a comma list)");
-  }
-  const auto make = [&](double a, double b) -> ImpactSpeeds {
-    if (family == "lognormal") return LogNormal{a, b};
-    if (family == "truncated_normal") return TruncatedNormal{a, b, 0.0, std::numeric_limits<double>::infinity()};
-    return Exponential{a};
-  };
-  std::vector<LabelledSpeeds> out;
-  for (double a : values[0]) {
-    for (double b : n == 2 ? values[1] : std::vector<double>{0.0}) {
-      out.push_back({family + ":" + detail::format_number(a) + (n == 2 ? ":" + detail::format_number(b) : ""),
-                     make(a, b)});
-    }
-  }
-  return out;
-}
 
 void add_moments_row(TableWriter& table, Cell fr, double theta_deg, double co, double omega, const EventMoments& m) {
   auto deg = [](const Moment& a) { return Moment{degrees(a.mean), degrees(degrees(a.variance))}; };

@@ -17,39 +17,50 @@ namespace splash::detail {
 
 /// The line of the first byte beyond ASCII that lies outside every string and comment, or 0. TOML
 /// allows such bytes only inside strings and comments; toml++ 3.3.0 (Debian's) reaches undefined
-/// behaviour on one in a bare key instead of reporting it, so the project looks first.
+/// behaviour on one elsewhere instead of reporting it, so the project looks first. A quote opens a
+/// string only where TOML lets one begin (a key at the start of a line or after '.', '{' or ',', a
+/// value after '=', '[' or ','): a quote anywhere else is already an error, and what follows it is
+/// taken as outside a string, as toml++ takes it.
 inline int line_of_non_ascii_outside_strings(std::string_view text) {
   enum class In { code, comment, basic, literal, multiline_basic, multiline_literal } in = In::code;
   int line = 1;
+  char last = '\n';  // the last character outside strings, comments and blanks
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     const bool triple = i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c;  // """ or '''
     if (c == '\n') {
       ++line;
-      if (in == In::comment) in = In::code;
+      if (in == In::comment || in == In::code) in = In::code, last = '\n';
       continue;
     }
     switch (in) {
-      case In::code:
+      case In::code: {
         if (static_cast<unsigned char>(c) >= 0x80) return line;
-        if (c == '#') in = In::comment;
-        else if (c == '"') in = triple ? (i += 2, In::multiline_basic) : In::basic;
-        else if (c == '\'') in = triple ? (i += 2, In::multiline_literal) : In::literal;
+        const bool opens = last == '\n' || last == '=' || last == '[' || last == ',' || last == '{' || last == '.';
+        if (c == '#') {
+          in = In::comment;
+        } else if ((c == '"' || c == '\'') && opens) {
+          in = c == '"' ? (triple ? In::multiline_basic : In::basic) : (triple ? In::multiline_literal : In::literal);
+          if (triple) i += 2;
+        } else if (c != ' ' && c != '\t' && c != '\r') {
+          last = c;
+        }
         break;
+      }
       case In::comment: break;
       case In::basic:
         if (c == '\\') ++i;  // an escape: the next character is the string's
-        else if (c == '"') in = In::code;
+        else if (c == '"') in = In::code, last = '"';
         break;
       case In::literal:
-        if (c == '\'') in = In::code;
+        if (c == '\'') in = In::code, last = '\'';
         break;
       case In::multiline_basic:
         if (c == '\\') ++i;
-        else if (triple && c == '"') in = (i += 2, In::code);
+        else if (triple && c == '"') in = In::code, last = '"', i += 2;
         break;
       case In::multiline_literal:
-        if (triple && c == '\'') in = (i += 2, In::code);
+        if (triple && c == '\'') in = In::code, last = '\'', i += 2;
         break;
     }
   }

@@ -115,6 +115,9 @@ TEST(ModelFile, ABareKeyBeyondAsciiIsRefusedWithItsLineWhereverItStands) {
     EXPECT_TRUE(std::regex_search(err, std::regex("^models/test.toml:" + std::to_string(line) + ": not valid TOML: a character beyond ASCII")))
         << to << ": " << err;
   }
+  // A quote where no string may begin (after a number: a fuzzing finding) opens none.
+  EXPECT_NE(load_error(edited("A = 0.9", "A = 0.9\"\"\"\u00e9\"\"\"")).find("test.toml:15: not valid TOML: a character beyond ASCII"),
+            std::string::npos);
   // Beyond ASCII where TOML allows it: in strings of each kind, quoted keys and comments.
   EXPECT_EQ(load_error(edited("description = \"a test model\"", "description = \"Ralaiarisoa, P\u00e9rez \\\" \u00e9\" # \u00e9")), "");
   EXPECT_EQ(load_error(edited("campaign_sha256 = \"abc\"", "\"caf\u00e9\" = 'd\u00e9j\u00e0'\nnote = \"\"\"\u00e9 \"\" \u00e9\"\"\"\nlit = \'\'\'\u00e9\'\'\'")), "");

@@ -1,6 +1,6 @@
 // Parsing of the CLI's value lists: "10", "10,20,40", "10:120:10" (inclusive), or mixtures "5,10:30:10".
-#ifndef SPLASH_CLI_SWEEP_HPP
-#define SPLASH_CLI_SWEEP_HPP
+#ifndef SPLASH_INTERNAL_SWEEP_HPP
+#define SPLASH_INTERNAL_SWEEP_HPP
 
 #include <string>
 #include <string_view>
