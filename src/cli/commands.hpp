@@ -1,13 +1,21 @@
 // The subcommands of the splash CLI. Each registers its options on the app and a callback that runs
-// it; the callbacks throw splash::Error for bad input, which main() turns into one line and exit 2.
+// it; the callbacks throw splash::Error for bad input, which main() turns into one line and exit 2,
+// and cli::WriteError when an output cannot be written (a full disk, a closed pipe): exit 1.
 #ifndef SPLASH_CLI_COMMANDS_HPP
 #define SPLASH_CLI_COMMANDS_HPP
+
+#include <stdexcept>
 
 namespace CLI {
 class App;
 }
 
 namespace splash::cli {
+
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// `splash eval`: the laws at a point or over sweeps of Fr, theta, Co and Omega (or SI inputs).
 void add_eval_command(CLI::App& app);

@@ -9,7 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 
 #include <cmath>
 #include <fstream>
@@ -35,13 +37,13 @@ class Output {
   explicit Output(const std::string& path) : path_(path) {
     if (!path.empty()) {
       file_.open(path, std::ios::binary);
-      if (!file_) throw Error("cannot write '" + path + "'");
+      if (!file_) throw WriteError("cannot write '" + path + "': " + std::strerror(errno));
     }
   }
   std::ostream& stream() { return path_.empty() ? std::cout : file_; }
   void close() {
     stream().flush();
-    if (!stream()) throw Error("writing '" + (path_.empty() ? std::string("stdout") : path_) + "' failed");
+    if (!stream()) throw WriteError("cannot write " + (path_.empty() ? std::string("stdout") : "'" + path_ + "'") + ": " + std::strerror(errno));
   }
 
  private:

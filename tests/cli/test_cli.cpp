@@ -30,10 +30,12 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// Runs the CLI with `args` through the shell, after `shell_prefix` (a ulimit, a timeout).
-CliRun splash(const std::string& args, const std::string& shell_prefix = "") {
+/// Runs the CLI with `args` through the shell, after `shell_prefix` (a ulimit, a timeout), its stdout
+/// into `stdout_path` when one is given (then `out` is empty).
+CliRun splash(const std::string& args, const std::string& shell_prefix = "", const std::string& stdout_path = "") {
   const std::string base = testing::TempDir() + "splash_cli_" + std::to_string(getpid());
-  const std::string cmd = shell_prefix + std::string(SPLASH_CLI) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  const std::string out_path = stdout_path.empty() ? base + ".out" : stdout_path;
+  const std::string cmd = shell_prefix + std::string(SPLASH_CLI) + " " + args + " >" + out_path + " 2>" + base + ".err";
   const int raw = std::system(cmd.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -195,6 +197,27 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"moments --fr 1e250 --theta 12", "Fr = 1e+250 is invalid"},
                     BadInput{"moments --fr-distribution lognormal:3.4:40 --theta 12", "of its impacts above Fr = 1e4"},
                     BadInput{"eval --fr 20 --theta 1e-5", "in [6e-5, 90]"}));
+
+// Output that cannot be written (a full disk: /dev/full) is an error of its own, exit 1, for every
+// subcommand and for --help, not a silent success.
+class CliWriteError : public testing::TestWithParam<std::string> {};
+
+TEST_P(CliWriteError, AFullDiskGivesExitOneAndSaysSo) {
+  const CliRun r = splash(GetParam(), "", "/dev/full");
+  EXPECT_EQ(r.status, 1) << GetParam() << ": " << r.err;
+  EXPECT_EQ(r.err, "splash: error: cannot write stdout: No space left on device\n") << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySubcommand, CliWriteError,
+                         testing::Values("eval --fr 10 --theta 10", "eval --fr 10 --theta 10 --format json",
+                                         "moments --fr 10 --theta 10", "models", "models --format json",
+                                         "sample -n 5 --fr 20 --theta 10", "--help", "sample --help", "--version"));
+
+TEST(CliWriteError, AnEjectaFileThatCannotBeWrittenGivesExitOne) {
+  const CliRun r = splash("sample -n 5 --fr 20 --theta 10 --ejecta /dev/full");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err, "splash: error: cannot write '/dev/full': No space left on device\n");
+}
 
 /// The numbers of one CSV line (a field that is not a number reads as NaN).
 std::vector<double> csv_numbers(const std::string& line) {
