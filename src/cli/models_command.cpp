@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -17,14 +18,11 @@ struct ModelsOptions {
   std::string model;  // a model file to describe instead of the built-ins
 };
 
-std::string interval_text(const Interval& iv, double scale = 1.0) {
-  auto fmt = [](double x) {
-    std::string s = std::to_string(x);
-    s.erase(s.find_last_not_of('0') + 1);
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-  };
-  return "[" + fmt(iv.lo * scale) + ", " + fmt(iv.hi * scale) + "]";
+/// A calibrated range, in degrees for angles, rounded to a millionth: 90 deg reads 90, not the
+/// 90.00000000000001 that radians converted back give.
+NumberRange range_cell(const Interval& iv, double scale = 1.0) {
+  const auto rounded = [](double x) { return std::round(x * 1e6) / 1e6; };
+  return {rounded(iv.lo * scale), rounded(iv.hi * scale)};
 }
 
 void run_models(const ModelsOptions& o) {
@@ -38,10 +36,13 @@ void run_models(const ModelsOptions& o) {
   TableWriter table({"name", "kind", "cohesion", "distributions", "Fr", "theta_deg", "Co", "Omega", "doi", "origin", "citation"});
   for (const Model& m : models) {
     const CalibratedRange& r = m.range();
-    table.add_row({m.name(), m.source().kind, std::string(m.cohesion_law() ? "yes" : "no"),
-                   std::string(m.event_laws() ? "yes" : (m.comsalt_laws() ? "comsalt" : "no")), interval_text(r.fr),
-                   interval_text(r.theta, 180.0 / std::numbers::pi), interval_text(r.co), interval_text(r.omega),
-                   m.source().doi.empty() ? std::string("-") : m.source().doi, m.origin(), m.source().citation});
+    // The [distributions] family (docs/model-format.md), or none: a model of means.
+    const Cell distributions = m.event_laws()     ? Cell{std::string("splash")}
+                               : m.comsalt_laws() ? Cell{std::string("kok-renno-2009")}
+                                                  : Cell{NoValue{}};
+    table.add_row({m.name(), m.source().kind, m.cohesion_law().has_value(), distributions, range_cell(r.fr),
+                   range_cell(r.theta, 180.0 / std::numbers::pi), range_cell(r.co), range_cell(r.omega),
+                   m.source().doi.empty() ? Cell{NoValue{}} : Cell{m.source().doi}, m.origin(), m.source().citation});
   }
   table.write(std::cout, format);
 }

@@ -43,6 +43,37 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+/// "[lo, hi]" with each end written by `number`, appended piece by piece (GCC 12's -Wrestrict misreads
+/// the concatenated form).
+std::string bracketed(double lo, double hi, std::string (*number)(double)) {
+  std::string out = "[";
+  out += number(lo);
+  out += ", ";
+  out += number(hi);
+  return out += ']';
+}
+
+/// A cell as text for a table (numbers rounded to 6 digits) or CSV (every digit, `number`).
+std::string cell_text(const Cell& cell, std::string (*number)(double)) {
+  if (const auto* x = std::get_if<double>(&cell)) return number(*x);
+  if (const auto* s = std::get_if<std::string>(&cell)) return *s;
+  if (const auto* b = std::get_if<bool>(&cell)) return *b ? "yes" : "no";
+  if (const auto* r = std::get_if<NumberRange>(&cell)) return bracketed(r->lo, r->hi, number);
+  return "-";
+}
+
+std::string exact(double x) { return detail::format_number(x); }
+
+std::string json_number(double x) { return std::isfinite(x) ? detail::format_number(x) : "null"; }  // JSON has no NaN or infinity
+
+std::string json_value(const Cell& cell) {
+  if (const auto* x = std::get_if<double>(&cell)) return json_number(*x);
+  if (const auto* s = std::get_if<std::string>(&cell)) return json_string(*s);
+  if (const auto* b = std::get_if<bool>(&cell)) return *b ? "true" : "false";
+  if (const auto* r = std::get_if<NumberRange>(&cell)) return bracketed(r->lo, r->hi, json_number);
+  return "null";
+}
+
 }  // namespace
 
 Format parse_format(std::string_view text) {
@@ -72,9 +103,9 @@ void TableWriter::write_table(std::ostream& out) const {
   for (const auto& row : rows_) {
     auto& line = text.emplace_back();
     for (std::size_t i = 0; i < row.size(); ++i) {
-      line.push_back(std::holds_alternative<double>(row[i]) ? rounded(std::get<double>(row[i])) : std::get<std::string>(row[i]));
+      line.push_back(cell_text(row[i], rounded));
       width[i] = std::max(width[i], line.back().size());
-      text_column[i] = std::holds_alternative<std::string>(row[i]);
+      text_column[i] = !std::holds_alternative<double>(row[i]);
     }
   }
   auto emit = [&](const std::vector<std::string>& cells) {
@@ -99,7 +130,7 @@ void TableWriter::write_csv(std::ostream& out) const {
   for (const auto& row : rows_) {
     for (std::size_t i = 0; i < row.size(); ++i) {
       out << (i ? "," : "");
-      out << (std::holds_alternative<double>(row[i]) ? detail::format_number(std::get<double>(row[i])) : csv_field(std::get<std::string>(row[i])));
+      out << csv_field(cell_text(row[i], exact));
     }
     out << '\n';
   }
@@ -111,13 +142,7 @@ void TableWriter::write_json(std::ostream& out) const {
     out << (r ? ",\n " : "\n ") << "{";
     for (std::size_t i = 0; i < columns_.size(); ++i) {
       out << (i ? ", " : "") << json_string(columns_[i]) << ": ";
-      const Cell& cell = rows_[r][i];
-      if (std::holds_alternative<std::string>(cell)) {
-        out << json_string(std::get<std::string>(cell));
-      } else {
-        const double x = std::get<double>(cell);
-        out << (std::isfinite(x) ? detail::format_number(x) : "null");  // JSON has no NaN or infinity
-      }
+      out << json_value(rows_[r][i]);
     }
     out << "}";
   }

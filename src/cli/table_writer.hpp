@@ -15,7 +15,16 @@ enum class Format { table, csv, json };
 /// Parses "table", "csv" or "json"; throws splash::Error otherwise.
 Format parse_format(std::string_view text);
 
-using Cell = std::variant<double, std::string>;
+/// A closed interval of numbers, [lo, hi] (a calibrated range).
+struct NumberRange {
+  double lo = 0.0, hi = 0.0;
+};
+/// A cell that states nothing (a model without a DOI): "-" in a table or CSV, null in JSON.
+struct NoValue {};
+
+/// What a cell holds, each written as its format types it: JSON gets numbers, strings, booleans,
+/// arrays and null; a table and CSV get text ("yes"/"no", "[lo, hi]", "-").
+using Cell = std::variant<double, std::string, bool, NumberRange, NoValue>;
 
 class TableWriter {
  public:

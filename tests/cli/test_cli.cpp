@@ -314,10 +314,24 @@ TEST(CliMoments, TabulatesOverListsOfADistributionsParameters) {
 TEST(CliModels, ListsEveryBuiltinWithItsSource) {
   const CliRun r = splash("models --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("beladjine2007,experiment,no,no,"), std::string::npos) << r.out;  // cohesion, distributions
-  EXPECT_NE(r.out.find("ralaiarisoa2022,publication,yes,yes,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("beladjine2007,experiment,no,-,"), std::string::npos) << r.out;  // cohesion, distributions
+  EXPECT_NE(r.out.find("ralaiarisoa2022,publication,yes,splash,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("kok2009,publication,yes,kok-renno-2009,\"[0, 120]\",\"[1, 90]\","), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("10.1103/PhysRevE.105.054902"), std::string::npos);
   EXPECT_NE(r.out.find("10.1103/PhysRevE.75.061305"), std::string::npos);
+}
+
+TEST(CliModels, JsonIsTyped) {
+  // Booleans, ranges as arrays of numbers, null for what a model does not state.
+  const CliRun r = splash("models --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("{\"name\": \"dem2d-moist\", \"kind\": \"calibration\", \"cohesion\": true, \"distributions\": "
+                       "\"splash\", \"Fr\": [10, 120], \"theta_deg\": [10, 60], \"Co\": [0, 1000], \"Omega\": [0, 0.1], "
+                       "\"doi\": null,"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\"name\": \"beladjine2007\", \"kind\": \"experiment\", \"cohesion\": false, \"distributions\": null,"),
+            std::string::npos);
 }
 
 TEST(CliHelp, HelpEverywhereExitsZero) {
