@@ -90,7 +90,7 @@ void add_fit_command(CLI::App& app, int& status) {
   cmd->add_option("-o,--output", o->output, "Model file to write, e.g. models/dem2d-dry.toml")->required();
   cmd->add_option("--bootstrap", o->bootstrap, "Bootstrap refits over impacts for the standard errors")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--check", o->checks,
                   "Results folders of wet beds not fitted on: the report sets them against the fitted law (Fig. 10)");
   cmd->add_flag("--validate", o->validate,

@@ -83,7 +83,7 @@ void add_run_command(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand("run", "Run a campaign: build or reuse its packing, then its impacts on all cores");
   cmd->add_option("CAMPAIGN", o->campaign, "Campaign file (TOML, docs/calibration.md)")->required();
   cmd->add_flag("--resume", o->resume, "Complete the results already in the output folder");
-  cmd->add_option("--threads", o->threads, "Worker threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->threads, "Worker threads (default 0: every core)")->check(CLI::Range(0, 4096));
   cmd->footer("Ctrl-C stops after the impacts in progress; nothing is lost: run again with --resume.");
   cmd->add_flag("--plan", o->plan_only, "Print the beds (cohesion, stiffness, step) and the impact count, and run nothing");
   cmd->add_option("--part", o->part, "Run only part K of N (impacts with id % N == K - 1), for several processes or machines");

@@ -152,6 +152,10 @@ out=$( (ulimit -v 1000000; timeout 20 "$calibrate" run huge.toml) 2>&1 >/dev/nul
 [[ $status -eq 2 ]] || fail "repeats = 1e9 exited $status, not 2: $out"
 [[ $out == *"impacts.repeats: must be <= 1000000"* ]] || fail "repeats = 1e9: $out"
 expect_2 fit whole -o nowhere/model.toml   # refused before the fit, not after it
+# A count out of range names the range in a few words (CLI11's unbounded checks printed DBL_MAX's 309 digits).
+out=$("$calibrate" run --threads -1 whole.toml 2>&1) && fail "--threads -1 was accepted"
+[[ $out == *"--threads: Value -1 not in range 0 to 4096"* && ${#out} -lt 120 ]] || fail "--threads -1: $out"
+expect_2 fit whole --bootstrap -1 -o x.toml
 expect_2 fit nowhere -o x.toml
 expect_2 run --part 5/4 whole.toml
 expect_2 merge whole.toml --parts 3   # no parts were run
