@@ -35,6 +35,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Where the build writes splash_build_id.hpp (the commit, for the CLIs' --version; src/CMakeLists.txt).
+set(SPLASH_BUILD_ID_DIR "${PROJECT_BINARY_DIR}/build_id")
 add_subdirectory(src)
 add_subdirectory(calibration/results)
 add_subdirectory(calibration/dem)

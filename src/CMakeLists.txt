@@ -107,6 +107,12 @@ if(SPLASH_PYTHON)
 endif()
 
 # ---- the CLI ----------------------------------------------------------------------------------------
+# The commit the CLIs are built from, for their --version: rewritten at every build, only when it changed.
+add_custom_target(splash_build_id
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DOUTPUT=${SPLASH_BUILD_ID_DIR}/splash_build_id.hpp"
+          -P "${PROJECT_SOURCE_DIR}/cmake/SplashBuildId.cmake"
+  BYPRODUCTS "${SPLASH_BUILD_ID_DIR}/splash_build_id.hpp"
+  COMMENT "The source tree's commit, for --version")
 find_package(CLI11 CONFIG REQUIRED)
 # The parsers of the CLI's value flags (sweeps, speed distributions): a library of their own so that
 # the fuzzing harness (tests/fuzz) drives exactly what the CLI runs.
@@ -122,3 +128,5 @@ add_executable(splash_cli
   cli/moments_command.cpp)
 target_link_libraries(splash_cli PRIVATE splash_cli_values splash::splash_static splash::internal CLI11::CLI11)
 set_target_properties(splash_cli PROPERTIES OUTPUT_NAME splash)
+add_dependencies(splash_cli splash_build_id)
+target_include_directories(splash_cli PRIVATE "${SPLASH_BUILD_ID_DIR}")

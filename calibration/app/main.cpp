@@ -13,13 +13,15 @@
 #include <splash/errors.hpp>
 #include <splash/version.hpp>
 
+#include "splash_build_id.hpp"  // SPLASH_BUILD_COMMIT, generated at build time
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
 int main(int argc, char** argv) {
   CLI::App app{"splash-calibrate: DEM impact campaigns that calibrate splash models"};
-  app.set_version_flag("--version", SPLASH_VERSION_STRING);
+  app.set_version_flag("--version", "splash-calibrate " SPLASH_VERSION_STRING " (commit " SPLASH_BUILD_COMMIT ")");
   app.require_subcommand(1);
   int status = 0;
   calibrate::add_run_command(app, status);

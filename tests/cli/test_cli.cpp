@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <ostream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -332,6 +333,15 @@ TEST(CliModels, JsonIsTyped) {
       << r.out;
   EXPECT_NE(r.out.find("\"name\": \"beladjine2007\", \"kind\": \"experiment\", \"cohesion\": false, \"distributions\": null,"),
             std::string::npos);
+}
+
+TEST(CliVersion, NamesTheProgramTheLibraryVersionAndTheCommit) {
+  const CliRun r = splash("--version");
+  EXPECT_EQ(r.status, 0) << r.err;
+  // "splash 0.1.0 (commit 1a2b3c4d5e6f)", "-dirty" for a tree with changes, "unknown" outside git.
+  EXPECT_TRUE(std::regex_match(r.out, std::regex("splash [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ([0-9a-f]{7,40}|[^ ]*-g[0-9a-f]+)(-dirty)?\\)\n|"
+                                                 "splash [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit unknown\\)\n")))
+      << r.out;
 }
 
 TEST(CliHelp, HelpEverywhereExitsZero) {
