@@ -35,7 +35,7 @@ class Law:
     def rebound(self, theta):
         """Eqs. 8-9: (e, e_z) at theta."""
         e, e_z = self.model.rebound(math.radians(theta))
-        return float(e[0]), float(e_z[0])
+        return e, e_z
 
 
 PAPER_LAW = Law("ralaiarisoa2022")

@@ -248,7 +248,7 @@ def check_figure(checks, law, theta, path):
         ax.plot(xs, law.n_ej(xs, theta, co, omega), f"C{i}-", lw=1, label="prediction (this fit, Eqs. 22-25)")
         ax.plot(xs, PAPER_LAW.n_ej(xs, theta, co, omega), "k:", lw=1, label="the paper's law (Eqs. 22-25)")
         for f_, m_, se_ in zip(fr, m, se):
-            rows.append((co, omega, f_, m_, se_, float(law.n_ej(f_, theta, co, omega)[0])))
+            rows.append((co, omega, f_, m_, se_, law.n_ej(f_, theta, co, omega)))
     ax.set_xlabel("Fr")
     ax.set_ylabel("mean N_ej")
     ax.legend(fontsize=7)

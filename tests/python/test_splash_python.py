@@ -58,6 +58,15 @@ class NumpyArrays(unittest.TestCase):
         self.assertEqual(out.shape, (3, 4))
         self.assertEqual(out[2, 3], splash.Model().ejecta(120.0, radians(40)))
 
+    def test_scalars_give_floats_as_numpy_does(self):
+        model = splash.Model()
+        for value in (model.ejecta(60.0, radians(10)), model.ejecta(60.0, radians(10), 100.0, 0.01),
+                      model.bed(100.0, 0.01).ejecta(60.0, radians(10)), *model.rebound(radians(10))):
+            self.assertIs(type(value), float)
+        self.assertEqual(model.rebound(np.radians([[10.0, 20.0]]))[0].shape, (1, 2))
+        self.assertEqual(model.ejecta([60.0], radians(10)).shape, (1,))  # an array of one stays one
+        self.assertEqual(model.ejecta(60.0, radians(10), np.array([1.0, 100.0]), 0.01).shape, (2,))
+
     def test_detail_of_one_impact(self):
         d = splash.Model().ejecta_detail(60, radians(10), co=100, omega=0.01)
         self.assertEqual(d["regime"], "cohesive")
@@ -133,7 +142,7 @@ class Events(unittest.TestCase):
         m = bed.moments(40.0, radians(30))
         self.assertEqual(m["ejecta_count_mean"], float(row["N_mean"]))
         self.assertEqual(m["e_var"], float(row["e_var"]))
-        self.assertEqual(m["ejecta_count_mean"], bed.ejecta(40.0, radians(30))[()])
+        self.assertEqual(m["ejecta_count_mean"], bed.ejecta(40.0, radians(30)))
         over = bed.moments_over("lognormal", 3.4, 0.3, radians(30))
         self.assertGreater(over["energy_ratio"], 0.0)
         self.assertLess(over["energy_ratio"], 1.0)

@@ -3,8 +3,9 @@ granular bed (Ralaiarisoa et al., Phys. Rev. E 105, 054902, 2022), evaluated ove
 
 It is ctypes over the library's C API (include/splash/splash.h): the installed libsplash is loaded as
 it is, each array call is one call into the library (no Python loop per impact), and the numbers are
-the C++ library's to the last bit. Units are the library's (docs/theory.md): Fr = V / sqrt(g d); theta
-in radians from the horizontal, (0, pi/2]; Co = F_c^max / (m g); Omega a mass fraction in [0, 1).
+the C++ library's to the last bit. Units are the library's (docs/theory.md): Fr = V / sqrt(g d) in
+[0, 1e4]; theta in radians from the horizontal, [1e-6, pi/2]; Co = F_c^max / (m g); Omega a mass
+fraction in [0, 1). As numpy does, scalars in give a float out, arrays an array of their broadcast shape.
 
     import numpy as np, splash
     model = splash.Model("ralaiarisoa2022")
@@ -32,6 +33,12 @@ from ._events import Events, Generator, SPEEDS
 
 __all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "models", "version", "froude_number",
            "cohesion_number", "RANGE_ERROR", "RANGE_WARN_ONCE", "RANGE_EXTRAPOLATE", "SPEEDS"]
+
+
+def _like_inputs(out, *inputs):
+    """numpy's convention: scalars in, a float out; arrays in, an array of their broadcast shape."""
+    shape = np.broadcast_shapes(*(np.shape(x) for x in inputs))
+    return float(out.reshape(-1)[0]) if shape == () else out.reshape(shape)
 
 
 def version():
@@ -83,20 +90,22 @@ class Model:
         return _string(lambda b, s, n: _model_name(self._handle, b, s, n))
 
     def rebound(self, theta):
-        """Mean restitution coefficients (e, e_z) of Eqs. 8-9 at impact angles theta (radians)."""
-        (theta,) = _arrays(theta)
-        e, e_z = np.empty_like(theta), np.empty_like(theta)
-        _check(_rebound_n(self._handle, theta.size, _ptr(theta), _ptr(e), _ptr(e_z)))
-        return e, e_z
+        """Mean restitution coefficients (e, e_z) of Eqs. 8-9 at impact angles theta (radians): floats
+        for a scalar, else arrays of theta's shape."""
+        (angles,) = _arrays(theta)
+        e, e_z = np.empty_like(angles), np.empty_like(angles)
+        _check(_rebound_n(self._handle, angles.size, _ptr(angles), _ptr(e), _ptr(e_z)))
+        return _like_inputs(e, theta), _like_inputs(e_z, theta)
 
     def ejecta(self, fr, theta, co=0.0, omega=0.0):
-        """Mean number of ejected grains (Eqs. 10-11, 22-30), broadcast over the inputs."""
+        """Mean number of ejected grains (Eqs. 10-11, 22-30), broadcast over the inputs: a float for
+        scalars, else an array of their broadcast shape."""
         if np.ndim(co) == 0 and np.ndim(omega) == 0:
             return self.bed(co, omega).ejecta(fr, theta)  # one bed: its evaluator, the same bits, faster
-        fr, theta, co, omega = _arrays(fr, theta, co, omega)
-        out = np.empty_like(fr)
-        _check(_ejecta_n(self._handle, fr.size, _ptr(fr), _ptr(theta), _ptr(co), _ptr(omega), _ptr(out)))
-        return out
+        a, b, c, d = _arrays(fr, theta, co, omega)
+        out = np.empty_like(a)
+        _check(_ejecta_n(self._handle, a.size, _ptr(a), _ptr(b), _ptr(c), _ptr(d), _ptr(out)))
+        return _like_inputs(out, fr, theta, co, omega)
 
     def ejecta_detail(self, fr, theta, co=0.0, omega=0.0):
         """One impact: dict of n_ej, fr_c (the bed's threshold), n0 (the slope), fr_star and regime."""
@@ -152,11 +161,12 @@ class Bed:
         return out.value
 
     def ejecta(self, fr, theta):
-        """Mean number of ejected grains on this bed, broadcast over fr and theta (radians)."""
-        fr, theta = _arrays(fr, theta)
-        out = np.empty_like(fr)
-        _check(_bed_ejecta_n(self._handle, fr.size, _ptr(fr), _ptr(theta), _ptr(out)))
-        return out
+        """Mean number of ejected grains on this bed, broadcast over fr and theta (radians): a float for
+        scalars, else an array of their broadcast shape."""
+        a, b = _arrays(fr, theta)
+        out = np.empty_like(a)
+        _check(_bed_ejecta_n(self._handle, a.size, _ptr(a), _ptr(b), _ptr(out)))
+        return _like_inputs(out, fr, theta)
 
     def sample(self, fr, theta, generator):
         """Splash events of impacts fr, theta (radians), broadcast, drawn in order with `generator`
