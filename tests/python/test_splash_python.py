@@ -58,6 +58,12 @@ class NumpyArrays(unittest.TestCase):
         self.assertEqual(out.shape, (3, 4))
         self.assertEqual(out[2, 3], splash.Model().ejecta(120.0, radians(40)))
 
+    def test_version_and_reprs_name_what_they_are(self):
+        self.assertRegex(splash.__version__, r"^[0-9]+\.[0-9]+\.[0-9]+$")
+        self.assertEqual(splash.__version__, splash.version())
+        self.assertEqual(repr(splash.Model("dem2d-moist")), "splash.Model('dem2d-moist')")
+        self.assertEqual(repr(splash.Model("dem2d-moist").bed(100, 0.01)), "splash.Bed('dem2d-moist', co=100, omega=0.01)")
+
     def test_scalars_give_floats_as_numpy_does(self):
         model = splash.Model()
         for value in (model.ejecta(60.0, radians(10)), model.ejecta(60.0, radians(10), 100.0, 0.01),

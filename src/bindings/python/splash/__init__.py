@@ -31,7 +31,7 @@ from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError
                     _rebound_n, _string, _vp)
 from ._events import Events, Generator, SPEEDS
 
-__all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "models", "version", "froude_number",
+__all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "models", "version", "__version__", "froude_number",
            "cohesion_number", "RANGE_ERROR", "RANGE_WARN_ONCE", "RANGE_EXTRAPOLATE", "SPEEDS"]
 
 
@@ -44,6 +44,9 @@ def _like_inputs(out, *inputs):
 def version():
     """The library's version, e.g. "0.1.0"."""
     return _lib.splash_version().decode()
+
+
+__version__ = version()  # the loaded library's: the package is a thin layer over it
 
 
 def models():
@@ -88,6 +91,9 @@ class Model:
     @property
     def name(self):
         return _string(lambda b, s, n: _model_name(self._handle, b, s, n))
+
+    def __repr__(self):
+        return f"splash.Model({self.name!r})"
 
     def rebound(self, theta):
         """Mean restitution coefficients (e, e_z) of Eqs. 8-9 at impact angles theta (radians): floats
@@ -147,6 +153,10 @@ class Bed:
         handle = _vp()
         _check(_bed_open(model._handle, float(co), float(omega), ctypes.byref(handle)))
         self._handle = handle
+        self._label = f"{model.name!r}, co={float(co):g}, omega={float(omega):g}"
+
+    def __repr__(self):
+        return f"splash.Bed({self._label})"
 
     def __del__(self):
         if getattr(self, "_handle", None):
