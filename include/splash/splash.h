@@ -75,6 +75,11 @@ SPLASH_C_API const char* splash_version(void);
  * the length. Returns SPLASH_ERROR_BUFFER_TOO_SMALL if truncated. An empty message means no error. */
 SPLASH_C_API int32_t splash_last_error(char* buf, int32_t size, int32_t* length);
 
+/* For a language binding that checks arguments of its own (the Fortran module's array sizes): makes
+ * `message` (NUL-terminated; null for none) this thread's last error and returns
+ * SPLASH_ERROR_INVALID_ARGUMENT, so the host reads it as it reads the library's. */
+SPLASH_C_API int32_t splash_report_invalid_argument(const char* message);
+
 /* Number of models compiled into the library, and the name of the i-th (0-based), as for
  * splash_last_error. */
 SPLASH_C_API int32_t splash_builtin_model_count(int32_t* count);

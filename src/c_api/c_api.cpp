@@ -74,6 +74,11 @@ int32_t splash_last_error(char* buf, int32_t size, int32_t* length) {
   return copy_string(last_error, buf, size, length);
 }
 
+int32_t splash_report_invalid_argument(const char* message) {
+  last_error = message ? message : "invalid argument";
+  return SPLASH_ERROR_INVALID_ARGUMENT;
+}
+
 int32_t splash_builtin_model_count(int32_t* count) {
   return guarded([&] { require(count, "count") = static_cast<int32_t>(splash::Model::builtin_names().size()); });
 }

@@ -61,6 +61,8 @@ program test_splash_fortran
   call check(splash_ejecta(model, 150.0_c_double, pi / 4, 0.0_c_double, 0.0_c_double, n) == SPLASH_ERROR_OUT_OF_RANGE, &
              "Fr beyond the calibrated range refused under SPLASH_RANGE_ERROR")
   call check(splash_ejecta(model, fr, theta(1:2), co, omega, n_ej) == SPLASH_ERROR_INVALID_ARGUMENT, "size mismatch")
+  call check(splash_error_message() == "splash_ejecta: the arrays fr, theta, co, omega, n_ej must each have " // &
+             "3 elements", "a size mismatch says which arrays: " // splash_error_message())
   call check(splash_open(missing, "no-such-model", SPLASH_RANGE_ERROR) == SPLASH_ERROR_UNKNOWN_MODEL, "unknown model")
 
   ! Built-in models and helpers.

@@ -46,6 +46,7 @@ module splash
   public :: splash_bed_open, splash_bed_close, splash_bed_threshold, splash_bed_ejecta
   public :: splash_froude_number, splash_cohesion_number, splash_error_message, splash_version
   public :: splash_builtin_model_count, splash_builtin_model_name
+  public :: splash_size_mismatch  ! for the splash_events module: an array-size error with its message
 
   !> Rebound means (Eqs. 8-9): one angle, or an array of angles.
   interface splash_rebound
@@ -64,6 +65,11 @@ module splash
     function c_version() bind(C, name="splash_version") result(p)
       import :: c_ptr
       type(c_ptr) :: p
+    end function
+    function c_report_invalid_argument(message) bind(C, name="splash_report_invalid_argument") result(s)
+      import :: c_char, c_int32_t
+      character(kind=c_char), intent(in) :: message(*)
+      integer(c_int32_t) :: s
     end function
     function c_last_error(buf, size, length) bind(C, name="splash_last_error") result(s)
       import :: c_char, c_int32_t
@@ -187,6 +193,18 @@ module splash
   end interface
 
 contains
+
+  !> SPLASH_ERROR_INVALID_ARGUMENT, with "PROCEDURE: the arrays ARRAYS must each have N elements, like
+  !> fr" as this thread's message (splash_error_message), so that a size error reads like the library's.
+  function splash_size_mismatch(procedure_name, arrays, n) result(status)
+    character(len=*), intent(in) :: procedure_name, arrays
+    integer, intent(in) :: n
+    integer(c_int32_t) :: status
+    character(len=24) :: count
+    write (count, '(i0)') n
+    status = c_report_invalid_argument(procedure_name // ": the arrays " // arrays // " must each have " // &
+                                       trim(count) // " elements" // c_null_char)
+  end function
 
   !> The first `length` characters of a C buffer as a Fortran string. (The string getters are called
   !> twice, for the length and then the text, each in its own procedure: passing an internal procedure
@@ -315,7 +333,7 @@ contains
     real(c_double), intent(out) :: e(:), e_z(:)
     integer(c_int32_t) :: status
     if (size(e) /= size(theta) .or. size(e_z) /= size(theta)) then
-      status = SPLASH_ERROR_INVALID_ARGUMENT
+      status = splash_size_mismatch("splash_rebound", "theta, e, e_z", size(theta))
       return
     end if
     status = c_rebound_mean_n(model%handle, size(theta, kind=c_int64_t), theta, e, e_z)
@@ -337,7 +355,7 @@ contains
     real(c_double), intent(out) :: n_ej(:)
     integer(c_int32_t) :: status
     if (any([size(theta), size(co), size(omega), size(n_ej)] /= size(fr))) then
-      status = SPLASH_ERROR_INVALID_ARGUMENT
+      status = splash_size_mismatch("splash_ejecta", "fr, theta, co, omega, n_ej", size(fr))
       return
     end if
     status = c_ejecta_mean_n(model%handle, size(fr, kind=c_int64_t), fr, theta, co, omega, n_ej)
@@ -392,7 +410,7 @@ contains
     real(c_double), intent(out) :: n_ej(:)
     integer(c_int32_t) :: status
     if (size(theta) /= size(fr) .or. size(n_ej) /= size(fr)) then
-      status = SPLASH_ERROR_INVALID_ARGUMENT
+      status = splash_size_mismatch("splash_bed_ejecta", "fr, theta, n_ej", size(fr))
       return
     end if
     status = c_bed_ejecta_mean_n(bed%handle, size(fr, kind=c_int64_t), fr, theta, n_ej)

@@ -5,7 +5,8 @@
 ! `splash` (splash_error_message() says what was wrong). Documented in docs/hosts/fortran.md.
 module splash_events
   use, intrinsic :: iso_c_binding, only: c_ptr, c_null_ptr, c_associated, c_double, c_int8_t, c_int32_t, c_int64_t
-  use splash, only: splash_model_t, splash_bed_t, SPLASH_OK, SPLASH_ERROR_INVALID_ARGUMENT, SPLASH_ERROR_BUFFER_TOO_SMALL
+  use splash, only: splash_model_t, splash_bed_t, SPLASH_OK, SPLASH_ERROR_INVALID_ARGUMENT, SPLASH_ERROR_BUFFER_TOO_SMALL, &
+                    splash_size_mismatch
   implicit none
   private
 
@@ -140,7 +141,7 @@ contains
     integer(c_int64_t) :: n, total
     n = size(fr, kind=c_int64_t)
     if (any([size(theta), size(rebound), size(rebound_vx), size(rebound_vz), size(ejecta_count)] /= size(fr))) then
-      status = SPLASH_ERROR_INVALID_ARGUMENT
+      status = splash_size_mismatch("splash_bed_sample", "fr, theta, rebound, rebound_vx, rebound_vz, ejecta_count", size(fr))
       return
     end if
     allocate (flags(n), limited(n), ejecta_vx(8 * n + 16), ejecta_vz(8 * n + 16))
