@@ -72,6 +72,8 @@ foreach(kind IN ITEMS shared static)
     set(target splash_static)
     add_library(${target} STATIC $<TARGET_OBJECTS:splash_objects>)
     target_compile_definitions(${target} INTERFACE SPLASH_STATIC)
+    # The archive holds C++: a program linked by a C or Fortran compiler needs libstdc++ named.
+    target_link_libraries(${target} INTERFACE "$<$<NOT:$<LINK_LANGUAGE:CXX>>:stdc++>")
   endif()
   set_target_properties(${target} PROPERTIES OUTPUT_NAME splash EXPORT_NAME ${target})
   target_include_directories(${target} PUBLIC

@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# check_install.sh BUILD_DIR CONSUMER_DIR: install, then consume the installed copy as a user would.
+# check_install.sh BUILD_DIR CONSUMER_DIR: install, then consume the installed copy as a user would:
+# every consumer is built against the prefix alone and run with LD_LIBRARY_PATH and PYTHONPATH unset
+# (the Python package is found through PYTHONPATH only where a prefix outside the interpreter's own is
+# the point of the test).
 set -euo pipefail
+unset LD_LIBRARY_PATH
 build_dir="$1"
 consumer_dir="$2"
 work="$(mktemp -d)"
@@ -12,14 +16,18 @@ cmake --install "$build_dir" --prefix "$prefix" >/dev/null
 # C++ through the exported CMake package (shared library, found only under the prefix).
 cmake -S "$consumer_dir" -B "$work/cmake" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/cmake" >/dev/null
-LD_LIBRARY_PATH="$prefix/lib" "$work/cmake/consumer_cpp" | tee "$work/cpp.out"
+"$work/cmake/consumer_cpp" | tee "$work/cpp.out"
 grep -q "^fr_c 19.3626" "$work/cpp.out"
 "$work/cmake/consumer_cpp_static" | grep -q "^fr_c 19.3626"
+# C-only CMake with the static library (linked by the C compiler).
+cmake -S "$consumer_dir/c_static" -B "$work/c_static" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/c_static" >/dev/null
+"$work/c_static/consumer_c_static" | grep -q "^n_ej 6.8367"
 
 # C through pkg-config.
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 cc -std=c99 "$consumer_dir/consumer.c" $(pkg-config --cflags --libs splash) -lm -o "$work/consumer_c"
-LD_LIBRARY_PATH="$prefix/lib" "$work/consumer_c" | tee "$work/c.out"
+"$work/consumer_c" | tee "$work/c.out"
 grep -q "^n_ej 6.8367" "$work/c.out"
 
 # The installed CLI and model files.
@@ -29,13 +37,17 @@ grep -q "^n_ej 6.8367" "$work/c.out"
 # only; all four must print the same numbers.
 examples="$consumer_dir/../../../examples"
 cc -std=c99 "$examples/c/stream.c" $(pkg-config --cflags --libs splash) -lm -o "$work/stream_c"
-LD_LIBRARY_PATH="$prefix/lib" "$work/stream_c" > "$work/stream_c.out"
+"$work/stream_c" > "$work/stream_c.out"
 cmake -S "$examples/cpp" -B "$work/stream_cpp" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/stream_cpp" >/dev/null
-LD_LIBRARY_PATH="$prefix/lib" "$work/stream_cpp/stream" > "$work/stream_cpp.out"
+"$work/stream_cpp/stream" > "$work/stream_cpp.out"
 if pkg-config --exists splash-fortran; then
   gfortran "$examples/fortran/stream.f90" $(pkg-config --cflags --libs splash-fortran) -o "$work/stream_f"
-  LD_LIBRARY_PATH="$prefix/lib" "$work/stream_f" > "$work/stream_fortran.out"
+  "$work/stream_f" > "$work/stream_fortran.out"
+  # And through the CMake package, as docs/hosts/fortran.md says.
+  cmake -S "$consumer_dir/fortran" -B "$work/fortran" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DEXAMPLES_DIR="$examples" >/dev/null
+  cmake --build "$work/fortran" >/dev/null
+  "$work/fortran/stream_fortran" > "$work/stream_fortran_cmake.out"
 fi
 python_dir="$prefix/lib/python3/dist-packages"
 PYTHONPATH="$python_dir" /usr/bin/python3 "$examples/python/stream.py" > "$work/stream_python.out"

@@ -6,7 +6,9 @@ add_library(splash_fortran SHARED splash.f90 splash_events.f90)
 set_target_properties(splash_fortran PROPERTIES
   Fortran_MODULE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/modules"
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  EXPORT_NAME splash_fortran)
+  EXPORT_NAME splash_fortran
+  # Installed beside libsplash: it finds it there, wherever the prefix is, without LD_LIBRARY_PATH.
+  INSTALL_RPATH "$ORIGIN")
 target_include_directories(splash_fortran PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/modules>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/splash/fortran>")
