@@ -62,6 +62,13 @@ print(f"examples: {len(tables)} languages print the same numbers: {first}")
 PY
 [[ -s "$work/stream_fortran.out" ]] || echo "(no Fortran module installed: SPLASH_FORTRAN=OFF)"
 
+# The installed calibrator fits and draws its report with what it installed (the scripts under the
+# prefix, found from where the executable is; spawned without a shell, so a quote in a path is fine).
+cp -r "$consumer_dir/../../../results/reference-check-grain" "$work/fit's input"
+"$prefix/bin/splash-calibrate" fit "$work/fit's input" --bootstrap 0 -o "$work/fitted.toml" --report "$work/report's" > "$work/fit.log"
+grep -q "^report: $work/report's ($prefix/share/splash/report/sec3_report.py)$" "$work/fit.log" || { cat "$work/fit.log"; exit 1; }
+[[ -s "$work/report's/report.md" && -s "$work/report's/fig2a_restitution.png" ]]
+
 # The Python package against the installed library and CLI.
 (cd "$work" && PYTHONPATH="$python_dir" /usr/bin/python3 "$consumer_dir/../../python/test_splash_python.py" "$prefix/bin/splash")
 
