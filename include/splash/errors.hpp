@@ -50,9 +50,18 @@ class SPLASH_API UnknownModelError : public Error {
 /// always raise Error).
 enum class RangePolicy {
   error,      ///< throw OutOfRangeError
-  warn_once,  ///< evaluate the laws as written, and print one warning per model and variable to stderr
+  warn_once,  ///< evaluate the laws as written, and warn once per model and variable (set_warning_handler)
   extrapolate ///< evaluate the laws as written, silently
 };
+
+/// Receives RangePolicy::warn_once's warnings: `message` (NUL-terminated, without a "splash: warning:"
+/// prefix) and the `user_data` given with the handler.
+using WarningHandler = void (*)(const char* message, void* user_data);
+
+/// Sends every warning of the process to `handler` (a host's log, Python's warnings), or, for nullptr,
+/// back to the default: one line on stderr. Thread-safe; the handler is called from the thread that
+/// evaluated, must not throw, and must not call set_warning_handler itself.
+SPLASH_API void set_warning_handler(WarningHandler handler, void* user_data = nullptr);
 
 }  // namespace splash
 

@@ -75,6 +75,14 @@ SPLASH_C_API const char* splash_version(void);
  * the length. Returns SPLASH_ERROR_BUFFER_TOO_SMALL if truncated. An empty message means no error. */
 SPLASH_C_API int32_t splash_last_error(char* buf, int32_t size, int32_t* length);
 
+/* Receives the library's warnings (an input outside a model's calibrated range under
+ * SPLASH_RANGE_WARN_ONCE): the message, without a "splash: warning:" prefix, and user_data. */
+typedef void (*splash_warning_handler)(const char* message, void* user_data);
+/* Sends every warning of the process to handler (a host's log; Python's package routes them to its
+ * warnings module), or back to the default, one line on stderr, for null. Thread-safe; the handler is
+ * called from the evaluating thread and must not call back into this function. Never fails. */
+SPLASH_C_API int32_t splash_set_warning_handler(splash_warning_handler handler, void* user_data);
+
 /* For a language binding that checks arguments of its own (the Fortran module's array sizes): makes
  * `message` (NUL-terminated; null for none) this thread's last error and returns
  * SPLASH_ERROR_INVALID_ARGUMENT, so the host reads it as it reads the library's. */

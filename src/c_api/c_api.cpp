@@ -74,6 +74,11 @@ int32_t splash_last_error(char* buf, int32_t size, int32_t* length) {
   return copy_string(last_error, buf, size, length);
 }
 
+int32_t splash_set_warning_handler(splash_warning_handler handler, void* user_data) {
+  splash::set_warning_handler(handler, user_data);
+  return SPLASH_OK;
+}
+
 int32_t splash_report_invalid_argument(const char* message) {
   last_error = message ? message : "invalid argument";
   return SPLASH_ERROR_INVALID_ARGUMENT;

@@ -1,8 +1,34 @@
 #include <splash/errors.hpp>
 
+#include "warning_sink.hpp"
+
+#include <iostream>
+#include <mutex>
 #include <utility>
 
 namespace splash {
+
+namespace {
+std::mutex warning_mutex;
+WarningHandler warning_handler = nullptr;
+void* warning_user_data = nullptr;
+}  // namespace
+
+void set_warning_handler(WarningHandler handler, void* user_data) {
+  const std::lock_guard lock(warning_mutex);
+  warning_handler = handler;
+  warning_user_data = user_data;
+}
+
+void detail::emit_warning(const std::string& message) {
+  // Held while the handler runs: a handler being replaced is never called after set_warning_handler returns.
+  const std::lock_guard lock(warning_mutex);
+  if (warning_handler) {
+    warning_handler(message.c_str(), warning_user_data);
+  } else {
+    std::cerr << "splash: warning: " << message << '\n';
+  }
+}
 
 Error::Error(const std::string& message) : std::invalid_argument(message) {}
 

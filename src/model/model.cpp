@@ -5,10 +5,10 @@
 #include "laws/law_kernels.hpp"
 #include "model_impl.hpp"
 #include "validate.hpp"
+#include "warning_sink.hpp"
 
 #include <cmath>
 #include <fstream>
-#include <iostream>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -74,7 +74,7 @@ void out_of_range(const Model::Impl& impl, Variable v, double value, std::ptrdif
     throw OutOfRangeError(text + " (range policy 'error'; choose 'warn_once' or 'extrapolate' to evaluate anyway)");
   }
   if (!warned_flag(*impl.warned, v).exchange(true)) {
-    std::cerr << "splash: warning: " << text << "; extrapolating (said once per model and variable)\n";
+    detail::emit_warning(text + "; extrapolating (said once per model and variable)");
   }
 }
 

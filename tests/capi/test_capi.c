@@ -266,6 +266,28 @@ static void test_uncertainty_bands(void) {
   splash_model_free(m);
 }
 
+/* A host's warning handler receives the range warnings (once per model and variable), stderr none. */
+static int warnings_seen = 0;
+static char last_warning[256];
+static void count_warning(const char* message, void* user_data) {
+  ++warnings_seen;
+  snprintf(last_warning, sizeof last_warning, "%s", message);
+  CHECK(user_data == &warnings_seen);
+}
+
+static void test_warning_handler(void) {
+  splash_model* m = NULL;
+  CHECK(splash_model_open("dem2d-moist", SPLASH_RANGE_WARN_ONCE, &m) == SPLASH_OK);
+  CHECK(splash_set_warning_handler(count_warning, &warnings_seen) == SPLASH_OK);
+  splash_ejecta_result ej;
+  CHECK(splash_ejecta_mean(m, 150.0, 10 * deg, 1.0, 0.01, &ej) == SPLASH_OK);
+  CHECK(splash_ejecta_mean(m, 160.0, 10 * deg, 1.0, 0.01, &ej) == SPLASH_OK); /* the same variable: said once */
+  CHECK(warnings_seen == 1);
+  CHECK(strstr(last_warning, "Fr = 150 is outside the calibrated range [10, 120] of model 'dem2d-moist'") == last_warning);
+  CHECK(splash_set_warning_handler(NULL, NULL) == SPLASH_OK); /* back to stderr */
+  splash_model_free(m);
+}
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: test_capi MODELS_DIR\n");
@@ -277,6 +299,7 @@ int main(int argc, char** argv) {
   test_floating_point_guard();
   test_sampling();
   test_uncertainty_bands();
+  test_warning_handler();
   printf("%d passed, %d failed\n", checks - failures, failures);
   return failures == 0 ? 0 : 1;
 }

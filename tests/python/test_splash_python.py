@@ -10,6 +10,7 @@ import math
 import subprocess
 import sys
 import unittest
+import warnings
 
 import numpy as np
 
@@ -57,6 +58,16 @@ class NumpyArrays(unittest.TestCase):
         out = splash.Model().ejecta(fr, radians(40))
         self.assertEqual(out.shape, (3, 4))
         self.assertEqual(out[2, 3], splash.Model().ejecta(120.0, radians(40)))
+
+    def test_range_warnings_reach_the_warnings_module(self):
+        model = splash.Model("dem2d-moist")  # range_policy="warn"; a fresh handle warns afresh
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            value = model.ejecta(150.0, radians(10), 1.0, 0.01)
+        self.assertIsInstance(value, float)
+        self.assertEqual([w.category for w in caught], [splash.SplashRangeWarning])
+        self.assertIn("Fr[0] = 150 is outside the calibrated range [10, 120] of model 'dem2d-moist'", str(caught[0].message))
+        self.assertEqual(caught[0].filename, __file__)  # attributed to the caller, not to the package
 
     def test_version_and_reprs_name_what_they_are(self):
         self.assertRegex(splash.__version__, r"^[0-9]+\.[0-9]+\.[0-9]+$")

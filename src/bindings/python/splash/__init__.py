@@ -20,19 +20,40 @@ Documented in docs/hosts/python.md.
 """
 import ctypes
 import os
+import sys
+import warnings
 
 import numpy as np
 
 from . import _events
 from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError, _POLICIES, _EjectaResult,
+                    _WarningHandler, _set_warning_handler,
                     _UncertaintyBands, _arrays, _bands_at, _has_bands,
                     _bed_ejecta_n, _bed_free, _bed_open, _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one,
                     _froude, _lib, _model_count, _model_free, _model_name, _model_name_at, _model_open, _ptr,
                     _rebound_n, _string, _vp)
 from ._events import Events, Generator, SPEEDS
 
-__all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "models", "version", "__version__", "froude_number",
+__all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "SplashRangeWarning", "models", "version", "__version__",
+           "froude_number",
            "cohesion_number", "RANGE_ERROR", "RANGE_WARN_ONCE", "RANGE_EXTRAPOLATE", "SPEEDS"]
+
+
+class SplashRangeWarning(UserWarning):
+    """An input outside the model's calibrated range, evaluated anyway (range_policy="warn"); said once
+    per model and variable. Filter it with the warnings module, or pass range_policy="error"."""
+
+
+def _warn_from_library(message, _user_data):
+    # Attribute the warning to the first caller outside this package, as warnings does for its own.
+    level, frame = 1, sys._getframe(1)
+    while frame is not None and frame.f_globals.get("__name__", "").startswith("splash"):
+        level, frame = level + 1, frame.f_back
+    warnings.warn(message.decode(errors="replace"), SplashRangeWarning, stacklevel=level + 1)
+
+
+_warning_handler = _WarningHandler(_warn_from_library)  # kept alive: the library holds the pointer
+_set_warning_handler(_warning_handler, None)
 
 
 def _like_inputs(out, *inputs):

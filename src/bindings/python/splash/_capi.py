@@ -44,6 +44,8 @@ def _declare(name, *argtypes):
 _i32p = ctypes.POINTER(ctypes.c_int32)
 _vp = ctypes.c_void_p
 _last_error = _declare("splash_last_error", ctypes.c_char_p, ctypes.c_int32, _i32p)
+_WarningHandler = ctypes.CFUNCTYPE(None, ctypes.c_char_p, ctypes.c_void_p)
+_set_warning_handler = _declare("splash_set_warning_handler", _WarningHandler, ctypes.c_void_p)
 _model_count = _declare("splash_builtin_model_count", _i32p)
 _model_name_at = _declare("splash_builtin_model_name", ctypes.c_int32, ctypes.c_char_p, ctypes.c_int32, _i32p)
 _model_open = _declare("splash_model_open", ctypes.c_char_p, ctypes.c_int32, ctypes.POINTER(_vp))
