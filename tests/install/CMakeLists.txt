@@ -5,4 +5,8 @@ add_test(NAME install.find_package_and_pkg_config
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh" "${PROJECT_BINARY_DIR}"
                  "${CMAKE_CURRENT_SOURCE_DIR}/consumer")
 set_tests_properties(install.find_package_and_pkg_config PROPERTIES TIMEOUT 300)
+# pip install of the source tree into a fresh virtual environment (pyproject.toml, setup.py), then an import
+# from outside the tree.
+add_test(NAME install.pip_install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_pip_install.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(install.pip_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK source_tree_build)
 set_property(DIRECTORY PROPERTY LABELS hosts)
