@@ -69,6 +69,16 @@ class NumpyArrays(unittest.TestCase):
         self.assertIn("Fr[0] = 150 is outside the calibrated range [10, 120] of model 'dem2d-moist'", str(caught[0].message))
         self.assertEqual(caught[0].filename, __file__)  # attributed to the caller, not to the package
 
+    def test_moments_broadcast_like_the_means(self):
+        bed = splash.Model("dem2d-moist").bed(10.0, 0.01)
+        fr = np.array([[20.0, 40.0], [60.0, 80.0]])
+        table = bed.moments(fr, radians(30))
+        self.assertEqual(table["ejecta_count_mean"].shape, (2, 2))
+        self.assertEqual(table["ejecta_count_mean"][1, 0], bed.moments(60.0, radians(30))["ejecta_count_mean"])
+        self.assertIsInstance(bed.moments(60.0, radians(30))["e_mean"], float)
+        over = bed.moments_over("lognormal", [3.0, 3.4], 0.3, radians(30))
+        self.assertEqual(over["ejecta_count_mean"][1], bed.moments_over("lognormal", 3.4, 0.3, radians(30))["ejecta_count_mean"])
+
     def test_version_and_reprs_name_what_they_are(self):
         self.assertRegex(splash.__version__, r"^[0-9]+\.[0-9]+\.[0-9]+$")
         self.assertEqual(splash.__version__, splash.version())

@@ -62,6 +62,16 @@ def _like_inputs(out, *inputs):
     return float(out.reshape(-1)[0]) if shape == () else out.reshape(shape)
 
 
+def _broadcast_dicts(one, *inputs):
+    """`one` (a dict of floats for scalar arguments) over the broadcast inputs: a dict of arrays of their
+    shape, or the scalar call's dict itself."""
+    arrays = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in inputs))
+    if arrays[0].shape == ():
+        return one(*(float(x) for x in arrays))
+    results = [one(*(float(x) for x in point)) for point in zip(*(a.ravel() for a in arrays))]
+    return {key: np.array([r[key] for r in results]).reshape(arrays[0].shape) for key in results[0]}
+
+
 def version():
     """The library's version, e.g. "0.1.0"."""
     return _lib.splash_version().decode()
@@ -206,13 +216,14 @@ class Bed:
         return _events.sample(self._handle, generator, fr.ravel(), theta.ravel())
 
     def moments(self, fr, theta):
-        """Means and variances of the event of one impact, a dict (docs/distributions.md): rebound
-        quantities per rebound, ejection quantities per ejected grain, angles in radians."""
-        return _events.moments(self._handle, float(fr), float(theta))
+        """Means and variances of the event of an impact, a dict (docs/distributions.md): rebound
+        quantities per rebound, ejection quantities per ejected grain, angles in radians. Each value a
+        float for scalar fr, theta, else an array of their broadcast shape."""
+        return _broadcast_dicts(lambda f, t: _events.moments(self._handle, f, t), fr, theta)
 
     def moments_over(self, speeds, a, b, theta):
         """The moments averaged over impacts at angle theta whose Froude numbers follow `speeds`:
         "lognormal" (a, b = mu, sigma of ln Fr), "truncated_normal" (mu, sigma, on Fr >= 0) or
-        "exponential" (a = the mean; b ignored)."""
-        return _events.moments_over(self._handle, speeds, float(a), float(b), float(theta))
+        "exponential" (a = the mean; b ignored). a, b and theta broadcast as in moments()."""
+        return _broadcast_dicts(lambda x, y, t: _events.moments_over(self._handle, speeds, x, y, t), a, b, theta)
 
