@@ -19,6 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from results_io import load_impacts  # noqa: E402  (beside this script)
 
 QUANTITIES = [  # (key, label, bins)
     ("e", "rebound e (speed ratio)", np.linspace(0, 1, 26)),
@@ -147,10 +148,18 @@ def main():
             if i == len(picks) - 1:
                 ax.set_xlabel(label)
             if j == 0:
-                ax.set_ylabel(f"theta {point[0]:g} deg, Fr {point[1]:g}")
+                ax.set_ylabel(f"probability density\ntheta {point[0]:g} deg, Fr {point[1]:g}", fontsize=8)
             ax.tick_params(labelsize=7)
             ax.legend(fontsize=6)
         rows.append((point, overlaps))
+    names = [os.path.basename(os.path.normpath(folder)) for folder in args.results]
+    impacts = [r for folder in args.results for r in load_impacts(folder)]
+    beds = sorted({(r["co"], r["omega"]) for r in impacts})
+    packings = len({r["packing"] for r in impacts})
+    fig.suptitle(f"{os.path.basename(model)} against the DEM ({', '.join(names[:3])}{', ...' if len(names) > 3 else ''}; "
+                 f"{packings} packing(s); beds pooled: "
+                 + ", ".join(f"Co {c:g}, Omega {o:g}" for c, o in beds[:4]) + (", ..." if len(beds) > 4 else "") + ")",
+                 fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "events_histograms.png"), dpi=110)
 

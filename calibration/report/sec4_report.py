@@ -22,6 +22,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.ticker import LogLocator, NullFormatter, FuncFormatter  # noqa: E402
 import numpy as np  # noqa: E402
 from model_laws import PAPER_LAW, Law  # noqa: E402  (beside this script)
 from results_io import load_impacts, mean_se  # noqa: E402
@@ -142,10 +144,14 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
     for a in (ax, inset):
         a.set_xscale("log")
         a.set_yscale("log")
-    inset.set_ylabel(f"N0 ({theta:g} deg)", fontsize=7)
+        # Fr_c spans less than a decade: label 1, 2, 3, 5 of each decade, as plain numbers.
+        a.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 3.0, 5.0)))
+        a.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        a.yaxis.set_minor_formatter(NullFormatter())
+    inset.set_ylabel(rf"$N_0$ ({theta:g}$^\circ$)", fontsize=7)
     inset.tick_params(labelsize=6)
-    ax.set_xlabel(key if variable == "Co" else "Omega (mass fraction)")
-    ax.set_ylabel("Fr_c")
+    ax.set_xlabel(r"$Co$" if variable == "Co" else r"$\Omega$ (mass fraction)")
+    ax.set_ylabel(r"threshold $Fr_c$")
     ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))  # outside: the data fill the axes
     fig.tight_layout()
     fig.savefig(path, dpi=130)
@@ -220,11 +226,15 @@ def rescaled_figure(impacts, fixed_omega, path):
         e_ref = PAPER_LAW.rebound(10.0)[0]  # any angle: the ratio does not depend on it
         ax.plot(xs, PAPER_LAW.n_ej(xs, 10.0, co, fixed_omega) / (1.0 - e_ref * e_ref), ":",
                 color=cmap(i / max(1, len(cos) - 1) * 0.9), lw=0.8)
-    ax.set_xlabel("Fr")
-    ax.set_ylabel("N_ej / (1 - e^2)")
-    ax.set_title("markers: " + ", ".join(f"{markers[j]} {t:g} deg" for j, t in enumerate(angles)) +
-                 "; dotted: the paper's Eqs. 11, 22-24", fontsize=8)
-    ax.legend(fontsize=7)
+    ax.set_xlabel(r"$Fr$")
+    ax.set_ylabel(r"$N_{ej} / (1 - e^2)$")
+    # A legend for the colours (Co), one for the markers (angles) and the paper's line.
+    angle_handles = [Line2D([], [], color="0.3", marker=markers[j % len(markers)], ls="none", ms=4,
+                            label=rf"$\theta$ = {t:g}$^\circ$") for j, t in enumerate(angles)]
+    paper_handle = [Line2D([], [], color="0.3", ls=":", lw=0.8, label="the paper's Eqs. 11, 22-24")]
+    first = ax.legend(fontsize=7, loc="upper left", title=r"$Co$", title_fontsize=7)
+    ax.add_artist(first)
+    ax.legend(handles=angle_handles + paper_handle, fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
