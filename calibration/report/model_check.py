@@ -2,7 +2,7 @@
 """A model against campaigns it was not fitted on: each point (packing, Co, Omega, theta, Fr) of the
 folders, one packing's mean N_ej and e against the model's prediction with its bed band (`splash eval
 --uncertainty`: the band of one bed realisation's mean, docs/theory.md "Two bands"), z = (DEM mean -
-model) / sqrt(se^2 + bed_sd^2). Prints Markdown: the shares within |z| <= 1 and 2 and the worst |z|,
+model) / sqrt(se^2 + bed_sd^2); e where two impactors or more rebounded. Prints Markdown: the shares within |z| <= 1 and 2 and the worst |z|,
 by angle, then every point.
 
     /usr/bin/python3 calibration/report/model_check.py --splash build/release/src/splash \\
@@ -61,7 +61,9 @@ def main():
         packing, co, omega, theta, fr = key
         impacts, row = points[key], model_rows[(co, omega, theta, fr)]
         n, n_se = mean_se([r["n_ej"] for r in impacts])
-        e, e_se = mean_se([r["e"] for r in impacts if r["rebound"]])
+        rebounds = [r["e"] for r in impacts if r["rebound"]]
+        # A mean e needs two rebounds for its standard error, as the fit's cross-validation asks.
+        e, e_se = mean_se(rebounds) if len(rebounds) >= 2 else (math.nan, math.nan)
         n_model, n_band = float(row["N_ej"]), float(row["N_ej_bed_sd"])
         e_model, e_band = float(row["e"]), float(row["e_bed_sd"])
         z_n = (n - n_model) / math.hypot(n_se, n_band)

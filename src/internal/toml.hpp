@@ -15,9 +15,10 @@
 
 namespace splash::detail {
 
-/// The line of the first byte beyond ASCII that lies outside every string and comment, or 0. TOML
-/// allows such bytes only inside strings and comments; toml++ 3.3.0 (Debian's) reaches undefined
-/// behaviour on one elsewhere instead of reporting it, so the project looks first. A quote opens a
+/// The line of the first byte beyond ASCII that lies outside every string and comment, or right after
+/// a backslash in a string, or 0. TOML allows such bytes only inside strings (not as an escape) and
+/// comments; toml++ 3.3.0 (Debian's) reaches undefined behaviour on one elsewhere instead of reporting
+/// it, so the project looks first. A quote opens a
 /// string only where TOML lets one begin (a key at the start of a line or after '.', '{' or ',', a
 /// value after '=', '[' or ','): a quote anywhere else is already an error, and what follows it is
 /// taken as outside a string, as toml++ takes it.
@@ -25,6 +26,9 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
   enum class In { code, comment, basic, literal, multiline_basic, multiline_literal } in = In::code;
   int line = 1;
   char last = '\n';  // the last character outside strings, comments and blanks
+  // A backslash before a byte beyond ASCII is an invalid escape, whose error toml++ 3.3.0 takes to the
+  // same undefined behaviour.
+  const auto escapes_non_ascii = [&](std::size_t i) { return i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80; };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     const bool triple = i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c;  // """ or '''
@@ -49,6 +53,7 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
       }
       case In::comment: break;
       case In::basic:
+        if (c == '\\' && escapes_non_ascii(i)) return line;
         if (c == '\\') ++i;  // an escape: the next character is the string's
         else if (c == '"') in = In::code, last = '"';
         break;
@@ -56,6 +61,7 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
         if (c == '\'') in = In::code, last = '\'';
         break;
       case In::multiline_basic:
+        if (c == '\\' && escapes_non_ascii(i)) return line;
         if (c == '\\') ++i;
         else if (triple && c == '"') in = In::code, last = '"', i += 2;
         break;
@@ -72,8 +78,8 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
 inline toml::table parse_toml(std::string_view text, std::string_view origin) {
   if (const int line = line_of_non_ascii_outside_strings(text)) {
     const toml::source_position at{static_cast<toml::source_index>(line), 1};
-    throw toml::parse_error("a character beyond ASCII outside a string or comment (a bare key is ASCII letters, "
-                            "digits, '_' and '-'; quote any other key)",
+    throw toml::parse_error("a character beyond ASCII outside a string or comment, or after a backslash (a bare "
+                            "key is ASCII letters, digits, '_' and '-'; quote any other key)",
                             at, std::make_shared<const std::string>(origin));
   }
   return toml::parse(text, origin);

@@ -118,6 +118,13 @@ TEST(ModelFile, ABareKeyBeyondAsciiIsRefusedWithItsLineWhereverItStands) {
   // A quote where no string may begin (after a number: a fuzzing finding) opens none.
   EXPECT_NE(load_error(edited("A = 0.9", "A = 0.9\"\"\"\u00e9\"\"\"")).find("test.toml:15: not valid TOML: a character beyond ASCII"),
             std::string::npos);
+  // A backslash before it, in either kind of basic string, is an invalid escape toml++ 3.3.0 does not
+  // report safely (fuzzing findings).
+  for (const char* escaped : {"description = \"caf\\\u00e9\"", "description = \"\"\"(\u00e9 \\\u00e9\"\"\""}) {
+    EXPECT_NE(load_error(edited("description = \"a test model\"", escaped)).find("test.toml:3: not valid TOML: a character beyond ASCII"),
+              std::string::npos)
+        << escaped;
+  }
   // Beyond ASCII where TOML allows it: in strings of each kind, quoted keys and comments.
   EXPECT_EQ(load_error(edited("description = \"a test model\"", "description = \"Ralaiarisoa, P\u00e9rez \\\" \u00e9\" # \u00e9")), "");
   EXPECT_EQ(load_error(edited("campaign_sha256 = \"abc\"", "\"caf\u00e9\" = 'd\u00e9j\u00e0'\nnote = \"\"\"\u00e9 \"\" \u00e9\"\"\"\nlit = \'\'\'\u00e9\'\'\'")), "");
