@@ -15,8 +15,8 @@
 
 namespace splash::detail {
 
-/// The line of the first byte beyond ASCII that lies outside every string and comment, or right after
-/// a backslash in a string, or 0. TOML allows such bytes only inside strings (not as an escape) and
+/// The line of the first byte beyond ASCII that lies outside every string and comment, or after a
+/// backslash (and blanks) in a string, or 0. TOML allows such bytes only inside strings (not as an escape) and
 /// comments; toml++ 3.3.0 (Debian's) reaches undefined behaviour on one elsewhere instead of reporting
 /// it, so the project looks first. A quote opens a
 /// string only where TOML lets one begin (a key at the start of a line or after '.', '{' or ',', a
@@ -26,9 +26,13 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
   enum class In { code, comment, basic, literal, multiline_basic, multiline_literal } in = In::code;
   int line = 1;
   char last = '\n';  // the last character outside strings, comments and blanks
-  // A backslash before a byte beyond ASCII is an invalid escape, whose error toml++ 3.3.0 takes to the
-  // same undefined behaviour.
-  const auto escapes_non_ascii = [&](std::size_t i) { return i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80; };
+  // A backslash before a byte beyond ASCII, blanks between or not, is an invalid escape, whose error
+  // toml++ 3.3.0 takes to the same undefined behaviour.
+  const auto escapes_non_ascii = [&](std::size_t i) {
+    std::size_t j = i + 1;
+    while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
+    return j < text.size() && static_cast<unsigned char>(text[j]) >= 0x80;
+  };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     const bool triple = i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c;  // """ or '''
