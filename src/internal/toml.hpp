@@ -15,23 +15,24 @@
 
 namespace splash::detail {
 
-/// The line of the first byte beyond ASCII that lies outside every string and comment, or after a
-/// backslash (and blanks) in a string, or 0. TOML allows such bytes only inside strings (not as an escape) and
-/// comments; toml++ 3.3.0 (Debian's) reaches undefined behaviour on one elsewhere instead of reporting
-/// it, so the project looks first. A quote opens a
-/// string only where TOML lets one begin (a key at the start of a line or after '.', '{' or ',', a
-/// value after '=', '[' or ','): a quote anywhere else is already an error, and what follows it is
-/// taken as outside a string, as toml++ takes it.
-inline int line_of_non_ascii_outside_strings(std::string_view text) {
+/// `text` with every byte beyond ASCII inside a string or a comment replaced by 'x' (so lines and
+/// columns stay), into `masked`; or the line of the first such byte that stands anywhere else,
+/// outside strings and comments or after a backslash (blanks and line ends between or not), with
+/// `masked` left unfinished. toml++ 3.3.0 (Debian's) reaches undefined behaviour on such a byte where
+/// it does not expect one (a bare key, an invalid escape, after a line-ending backslash, after an
+/// error) instead of reporting it, so the project looks first. A quote opens a string only where TOML
+/// lets one begin (a key at the start of a line or after '.', '{' or ',', a value after '=', '[' or
+/// ','); anywhere else it is already an error, and what follows it is taken as outside a string.
+inline int mask_non_ascii(std::string_view text, std::string& masked) {
   enum class In { code, comment, basic, literal, multiline_basic, multiline_literal } in = In::code;
+  masked.assign(text);
   int line = 1;
   char last = '\n';  // the last character outside strings, comments and blanks
-  // A backslash before a byte beyond ASCII, blanks between or not, is an invalid escape, whose error
-  // toml++ 3.3.0 takes to the same undefined behaviour.
+  const auto beyond_ascii = [&](std::size_t i) { return static_cast<unsigned char>(text[i]) >= 0x80; };
   const auto escapes_non_ascii = [&](std::size_t i) {
     std::size_t j = i + 1;
-    while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
-    return j < text.size() && static_cast<unsigned char>(text[j]) >= 0x80;
+    while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || text[j] == '\n')) ++j;
+    return j < text.size() && beyond_ascii(j);
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -41,9 +42,13 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
       if (in == In::comment || in == In::code) in = In::code, last = '\n';
       continue;
     }
+    if (in != In::code && beyond_ascii(i)) {
+      masked[i] = 'x';  // inside a string or a comment, where TOML allows it
+      continue;
+    }
     switch (in) {
       case In::code: {
-        if (static_cast<unsigned char>(c) >= 0x80) return line;
+        if (beyond_ascii(i)) return line;
         const bool opens = last == '\n' || last == '=' || last == '[' || last == ',' || last == '{' || last == '.';
         if (c == '#') {
           in = In::comment;
@@ -57,17 +62,18 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
       }
       case In::comment: break;
       case In::basic:
-        if (c == '\\' && escapes_non_ascii(i)) return line;
-        if (c == '\\') ++i;  // an escape: the next character is the string's
-        else if (c == '"') in = In::code, last = '"';
+      case In::multiline_basic:
+        if (c == '\\') {
+          if (escapes_non_ascii(i)) return line;
+          if (i + 1 < text.size() && text[i + 1] == '\n') continue;  // a line-ending backslash: count the line
+          ++i;  // an escape: the next character is the string's
+        } else if (c == '"' && (in == In::basic || triple)) {
+          in = In::code, last = '"';
+          if (triple) i += 2;
+        }
         break;
       case In::literal:
         if (c == '\'') in = In::code, last = '\'';
-        break;
-      case In::multiline_basic:
-        if (c == '\\' && escapes_non_ascii(i)) return line;
-        if (c == '\\') ++i;
-        else if (triple && c == '"') in = In::code, last = '"', i += 2;
         break;
       case In::multiline_literal:
         if (triple && c == '\'') in = In::code, last = '\'', i += 2;
@@ -77,15 +83,20 @@ inline int line_of_non_ascii_outside_strings(std::string_view text) {
   return 0;
 }
 
-/// toml::parse of `text` read from `origin`, after refusing, as toml::parse_error, what toml++ does
-/// not handle safely (above). Every TOML file the project reads goes through it.
+/// toml::parse of `text` read from `origin`, never handing toml++ a byte beyond ASCII it does not
+/// handle safely (above): the text with those in strings and comments masked is parsed first, so
+/// that any error is found, and reported, on ASCII alone; only a text that parses so is parsed as it
+/// is. Every TOML file the project reads goes through it.
 inline toml::table parse_toml(std::string_view text, std::string_view origin) {
-  if (const int line = line_of_non_ascii_outside_strings(text)) {
+  std::string masked;
+  if (const int line = mask_non_ascii(text, masked)) {
     const toml::source_position at{static_cast<toml::source_index>(line), 1};
     throw toml::parse_error("a character beyond ASCII outside a string or comment, or after a backslash (a bare "
                             "key is ASCII letters, digits, '_' and '-'; quote any other key)",
                             at, std::make_shared<const std::string>(origin));
   }
+  if (masked == text) return toml::parse(text, origin);
+  static_cast<void>(toml::parse(masked, origin));  // throws the file's error, if it has one
   return toml::parse(text, origin);
 }
 

@@ -125,6 +125,11 @@ TEST(ModelFile, ABareKeyBeyondAsciiIsRefusedWithItsLineWhereverItStands) {
               std::string::npos)
         << escaped;
   }
+  // After a line-ending backslash, and in a file broken elsewhere (the error is found on the file
+  // with its strings masked, so toml++ reports it without meeting the byte): fuzzing findings.
+  EXPECT_NE(load_error(edited("description = \"a test model\"", "description = \"\"\"a \\\n   \u00e9\"\"\"")).find("test.toml:3: not valid TOML: a character beyond ASCII"),
+            std::string::npos);
+  EXPECT_TRUE(std::regex_search(load_error(edited("A = 0.9", "A = 0.9 = \"\u00e9\"")), std::regex("^models/test.toml:15: not valid TOML")));
   // Beyond ASCII where TOML allows it: in strings of each kind, quoted keys and comments.
   EXPECT_EQ(load_error(edited("description = \"a test model\"", "description = \"Ralaiarisoa, P\u00e9rez \\\" \u00e9\" # \u00e9")), "");
   EXPECT_EQ(load_error(edited("campaign_sha256 = \"abc\"", "\"caf\u00e9\" = 'd\u00e9j\u00e0'\nnote = \"\"\"\u00e9 \"\" \u00e9\"\"\"\nlit = \'\'\'\u00e9\'\'\'")), "");
