@@ -1,6 +1,7 @@
 #include "fitted_model.hpp"
 
 #include "cross_validation.hpp"  // record_skill
+#include "least_squares.hpp"     // FitError
 
 #include <splash/units.hpp>
 #include <splash/version.hpp>
@@ -56,7 +57,15 @@ class Contents {
   }
   void number(const std::string& path, double x) { provenance(path, rounded(x)); }
   void count(const std::string& path, std::size_t n) { provenance(path, static_cast<std::int64_t>(n)); }
-  void error(const std::string& path, double se) { m_.uncertainties.emplace_back(path, rounded(se)); }
+  /// A parameter's standard error. One the fit could not determine (infinite: a parameter traded
+  /// against another, Co_c0 against beta_Frc, whose pair the band's covariance carries) is not stated.
+  void error(const std::string& path, double se) {
+    if (!std::isfinite(se)) {
+      if (path.find('[') != std::string::npos) throw FitError(path + ": the fit could not determine its standard error");
+      return;
+    }
+    m_.uncertainties.emplace_back(path, rounded(se));
+  }
   /// A predictor's standard errors, with the cohesion term's when it was fitted.
   void errors(const std::string& path, const std::array<double, 4>& se, bool cohesion) {
     for (std::size_t i = 0; i < (cohesion ? 4u : 3u); ++i) error(path + "[" + std::to_string(i) + "]", se[i]);

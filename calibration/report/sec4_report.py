@@ -42,12 +42,15 @@ def broken(law, x):
 
 
 def se(est):
-    """The error the model file records: the largest of the fit's, the bootstrap's and the packings'."""
-    return max(est["se_fit"], est["se_bootstrap"], est.get("se_packings", 0.0))
+    """The error the model file records: the largest of the fit's, the bootstrap's and the packings';
+    infinite where the fit could not determine it (fit.json's null: a parameter traded against another)."""
+    errors = [est["se_fit"], est["se_bootstrap"], est.get("se_packings", 0.0)]
+    return math.inf if any(e is None for e in errors) else max(errors)
 
 
 def fmt(est, digits=3):
-    return f"{est['value']:.{digits}g} +- {se(est):.2g}"
+    error = se(est)
+    return f"{est['value']:.{digits}g} +- " + (f"{error:.2g}" if math.isfinite(error) else "(not determined)")
 
 
 def lines_of(fit, variable, fixed):
