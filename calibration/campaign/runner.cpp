@@ -95,6 +95,18 @@ class FolderLock {
   int fd_ = -1;
 };
 
+/// The packing cache must be able to take what a pour is about to make: checked before the pour's
+/// minutes, not after them.
+void require_writable_cache(const fs::path& folder) {
+  std::error_code error;
+  fs::create_directories(folder, error);
+  if (!error && ::access(folder.c_str(), W_OK) != 0) error = std::error_code(errno, std::generic_category());
+  if (error) {
+    throw common::WriteError("cannot write the packing cache " + folder.string() + ": " + error.message() +
+                             " ([output] packing_cache names it)");
+  }
+}
+
 /// Appends `text` to `file` and flushes it, or says why it could not.
 void append(std::FILE* file, const std::string& text, const std::string& path) {
   if (std::fwrite(text.data(), 1, text.size(), file) != text.size() || std::fflush(file) != 0) {
@@ -156,7 +168,7 @@ protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index
   const std::string poured = protocol::recipe_identity(recipe);
   char name[64];
   std::snprintf(name, sizeof name, "dry-%016llx.pack", static_cast<unsigned long long>(common::fnv1a64(poured)));
-  fs::create_directories(spec.packing_cache);
+  require_writable_cache(spec.packing_cache);
   const std::string dry_path = (fs::path(spec.packing_cache) / name).string();
   protocol::Packing dry;
   if (fs::exists(dry_path)) {

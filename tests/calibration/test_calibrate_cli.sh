@@ -134,6 +134,16 @@ grep -q "write failed: cannot write" full.log || fail "no write-failure message:
 cmp -s whole/impacts.csv full/impacts.csv || fail "impacts differ after a failed write and resume"
 cmp -s whole/ejecta.csv full/ejecta.csv || fail "ejecta differ after a failed write and resume"
 
+# A packing cache that cannot be written is found before the pour, not after it: exit 74, nothing poured.
+campaign tiny nocache > nocache.toml
+touch not-a-folder
+sed -i 's|^packing_cache = .*|packing_cache = "not-a-folder/packings"|' nocache.toml
+status=0
+"$calibrate" run nocache.toml > nocache.log 2>&1 || status=$?
+[[ $status -eq 74 ]] || fail "an unwritable packing cache exited $status, not 74: $(cat nocache.log)"
+grep -q "write failed: cannot write the packing cache not-a-folder/packings" nocache.log || fail "no cache message: $(cat nocache.log)"
+! grep -q "pouring" nocache.log || fail "the bed was poured before the cache was found unwritable"
+
 # Bad input: one line on stderr, exit 2.
 expect_2() {
   local out status=0
