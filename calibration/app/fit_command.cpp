@@ -12,12 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -58,8 +54,8 @@ void require_writable_output(const std::string& output) {
   if (!std::filesystem::is_directory(folder)) {
     throw common::InputError("-o " + output + ": the folder " + folder.string() + " does not exist");
   }
-  if (::access(folder.c_str(), W_OK) != 0) {
-    throw common::WriteError("-o " + output + ": cannot write into " + folder.string() + ": " + std::strerror(errno));
+  if (const std::string problem = common::write_access_problem(folder, false); !problem.empty()) {
+    throw common::WriteError("-o " + output + ": cannot write into " + folder.string() + ": " + problem);
   }
 }
 

@@ -98,11 +98,8 @@ class FolderLock {
 /// The packing cache must be able to take what a pour is about to make: checked before the pour's
 /// minutes, not after them.
 void require_writable_cache(const fs::path& folder) {
-  std::error_code error;
-  fs::create_directories(folder, error);
-  if (!error && ::access(folder.c_str(), W_OK) != 0) error = std::error_code(errno, std::generic_category());
-  if (error) {
-    throw common::WriteError("cannot write the packing cache " + folder.string() + ": " + error.message() +
+  if (const std::string problem = common::write_access_problem(folder, true); !problem.empty()) {
+    throw common::WriteError("cannot write the packing cache " + folder.string() + ": " + problem +
                              " ([output] packing_cache names it)");
   }
 }

@@ -28,6 +28,7 @@ constexpr std::size_t max_sweep_values = 100'000;
 constexpr std::int64_t max_repeats = 1'000'000;
 constexpr double max_box_side = 1e4;       // d
 constexpr double max_box_area = 1e6;       // d^2: about a million grains
+constexpr std::int64_t max_grains = 1'000'000;
 constexpr double max_impacts = 1e7;        // beds x points x repeats
 
 /// A list [a, b, ...] or a sweep {from = a, to = b, step = s} (inclusive).
@@ -257,7 +258,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
     p.min_diameter = number_or(r, "min_diameter", p.min_diameter, positive, "> 0");
     p.max_diameter = number_or(r, "max_diameter", p.max_diameter, positive, "> 0");
     if (p.max_diameter < p.min_diameter) r.fail(r.find("max_diameter"), "max_diameter", "must be >= min_diameter");
-    p.grains = static_cast<std::size_t>(integer_or(r, "grains", 0, 0, static_cast<std::int64_t>(max_box_area)));
+    p.grains = static_cast<std::size_t>(integer_or(r, "grains", 0, 0, max_grains));
     c.packing_seeds = seeds(r);
     p.seed = c.packing_seeds.front();
     p.dem.k_n = number_or(r, "k_n", p.dem.k_n, positive, "> 0 (m g / d)");

@@ -5,6 +5,8 @@
 
 #include "write_error.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -21,6 +23,16 @@ inline std::string file_text(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// Why new files cannot be written into `folder` ("" if they can): checked before long work (a fit,
+/// a pour) rather than found at its end. With `create`, the folder is made first if missing.
+inline std::string write_access_problem(const std::filesystem::path& folder, bool create) {
+  std::error_code error;
+  if (create) std::filesystem::create_directories(folder, error);
+  if (error) return error.message();
+  if (::access(folder.c_str(), W_OK) != 0) return std::strerror(errno);
+  return "";
 }
 
 /// Writes `text` to `path` through `path.tmp`. Throws WriteError naming the file and the reason.
