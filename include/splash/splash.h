@@ -18,6 +18,7 @@
 #ifndef SPLASH_SPLASH_H
 #define SPLASH_SPLASH_H
 
+#include <stddef.h> /* NULL: the default model, outputs a caller does not want */
 #include <stdint.h>
 
 #if defined(_WIN32)

@@ -9,4 +9,10 @@ set_tests_properties(install.find_package_and_pkg_config PROPERTIES TIMEOUT 300)
 # from outside the tree.
 add_test(NAME install.pip_install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_pip_install.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(install.pip_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK source_tree_build)
+
+# Every C, C++, Fortran and Python snippet in README.md, docs/ and examples/ built against an installed copy
+# and run as written, with no warning (check_doc_snippets.py says how a fragment gets its context).
+add_test(NAME install.doc_snippets
+         COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_snippets.py" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(install.doc_snippets PROPERTIES TIMEOUT 300)
 set_property(DIRECTORY PROPERTY LABELS hosts)
