@@ -10,6 +10,8 @@ install(TARGETS splash splash_static EXPORT splashTargets
         RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
         INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(TARGETS splash_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# Bash completion, where bash-completion looks for it by the program's name (one script serves both CLIs).
+install(FILES "${PROJECT_SOURCE_DIR}/src/cli/completion/splash.bash" DESTINATION "${CMAKE_INSTALL_DATADIR}/bash-completion/completions" RENAME splash)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/splash" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
         FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
 install(FILES "${PROJECT_BINARY_DIR}/include/splash/version.hpp" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/splash")

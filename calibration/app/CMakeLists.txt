@@ -7,3 +7,5 @@ set_target_properties(splash_calibrate PROPERTIES OUTPUT_NAME splash-calibrate)
 add_dependencies(splash_calibrate splash_build_id)
 target_include_directories(splash_calibrate PRIVATE "${SPLASH_BUILD_ID_DIR}")
 install(TARGETS splash_calibrate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES "${PROJECT_SOURCE_DIR}/src/cli/completion/splash.bash"
+        DESTINATION "${CMAKE_INSTALL_DATADIR}/bash-completion/completions" RENAME splash-calibrate)

@@ -25,7 +25,8 @@ def predictions(splash, model, co, omega, frs, thetas):
          "--fr", ",".join(repr(f) for f in frs), "--theta", ",".join(repr(t) for t in thetas),
          "--uncertainty", "--format", "csv", "--range-policy", "extrapolate"],
         check=True, capture_output=True, text=True).stdout
-    return {(float(r["Fr"]), float(r["theta_deg"])): r for r in csv.DictReader(io.StringIO(out))}
+    rows = csv.DictReader(line for line in io.StringIO(out) if not line.startswith("#"))  # the provenance line
+    return {(float(r["Fr"]), float(r["theta_deg"])): r for r in rows}
 
 
 def score(zs):

@@ -36,7 +36,7 @@ void run_eval(const EvalOptions& o) {
   if (o.uncertainty) {
     columns.insert(columns.end(), {"N_ej_mean_sd", "N_ej_bed_sd", "e_mean_sd", "e_bed_sd", "e_z_mean_sd", "e_z_bed_sd"});
   }
-  TableWriter table(columns);
+  TableWriter table(columns, model.name());
   for (double theta_deg : thetas) {
     const double theta = radians(theta_deg);
     const ReboundMean r = model.rebound(theta);  // depends on the angle alone

@@ -3,10 +3,9 @@
 #include "commands.hpp"
 #include "parse_command_line.hpp"
 
-#include <splash/errors.hpp>
-#include <splash/version.hpp>
+#include "provenance.hpp"
 
-#include "splash_build_id.hpp"  // SPLASH_BUILD_COMMIT, generated at build time
+#include <splash/errors.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -29,7 +28,7 @@ int checked_stdout(int status) {
 int main(int argc, char** argv) {
   CLI::App app{"splash: splash functions (rebound and ejecta laws) for aeolian transport models\n"
                "Laws of Ralaiarisoa et al., Phys. Rev. E 105, 054902 (2022), for dry and moist beds."};
-  app.set_version_flag("--version", "splash " SPLASH_VERSION_STRING " (commit " SPLASH_BUILD_COMMIT ")");
+  app.set_version_flag("--version", splash::cli::program_version);
   app.require_subcommand(1);
   splash::cli::add_eval_command(app);
   splash::cli::add_models_command(app);

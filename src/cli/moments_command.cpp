@@ -51,7 +51,8 @@ void run_moments(const MomentsOptions& o) {
                      "rebound_angle_deg_var", "rebound_vx_mean", "rebound_vz_mean", "N_mean", "N_var", "speed_mean",
                      "speed_var", "ejection_angle_deg_mean", "ejection_angle_deg_var", "ejection_vx_mean",
                      "ejection_vz_mean", "ejection_vz_var", "ejecta_vz_flux", "energy_ratio", "momentum_in_x",
-                     "momentum_in_z", "momentum_out_x", "momentum_out_z"});
+                     "momentum_in_z", "momentum_out_x", "momentum_out_z"},
+                    model.name());
   for (double co : cos) {
     for (double omega : omegas) {
       const Bed bed = model.bed(co, omega);

@@ -1,5 +1,6 @@
 #include "table_writer.hpp"
 
+#include "provenance.hpp"
 #include "validate.hpp"  // format_number: the library's shortest round-trip text for a double
 
 #include <splash/errors.hpp>
@@ -17,23 +18,6 @@ std::string rounded(double x) {
   std::array<char, 32> buf{};
   std::snprintf(buf.data(), buf.size(), "%.6g", x);
   return buf.data();
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      std::array<char, 8> buf{};
-      std::snprintf(buf.data(), buf.size(), "\\u%04x", c);
-      out += buf.data();
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string csv_field(const std::string& s) {
@@ -64,8 +48,6 @@ std::string cell_text(const Cell& cell, std::string (*number)(double)) {
 
 std::string exact(double x) { return detail::format_number(x); }
 
-std::string json_number(double x) { return std::isfinite(x) ? detail::format_number(x) : "null"; }  // JSON has no NaN or infinity
-
 std::string json_value(const Cell& cell) {
   if (const auto* x = std::get_if<double>(&cell)) return json_number(*x);
   if (const auto* s = std::get_if<std::string>(&cell)) return json_string(*s);
@@ -76,6 +58,31 @@ std::string json_value(const Cell& cell) {
 
 }  // namespace
 
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      std::array<char, 8> buf{};
+      std::snprintf(buf.data(), buf.size(), "\\u%04x", c);
+      out += buf.data();
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double x) { return std::isfinite(x) ? detail::format_number(x) : "null"; }
+
+std::string csv_provenance_line(const std::string& model) {
+  std::string line = std::string("# ") + program_version;
+  if (!model.empty()) line += ", model " + model;
+  return line + '\n';
+}
+
 Format parse_format(std::string_view text) {
   if (text == "table") return Format::table;
   if (text == "csv") return Format::csv;
@@ -83,7 +90,8 @@ Format parse_format(std::string_view text) {
   throw Error("--format '" + std::string(text) + "': expected table, csv or json");
 }
 
-TableWriter::TableWriter(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+TableWriter::TableWriter(std::vector<std::string> columns, std::string model)
+    : columns_(std::move(columns)), model_(std::move(model)) {}
 
 void TableWriter::add_row(std::vector<Cell> row) { rows_.push_back(std::move(row)); }
 
@@ -125,6 +133,7 @@ void TableWriter::write_table(std::ostream& out) const {
 }
 
 void TableWriter::write_csv(std::ostream& out) const {
+  out << csv_provenance_line(model_);
   for (std::size_t i = 0; i < columns_.size(); ++i) out << (i ? "," : "") << csv_field(columns_[i]);
   out << '\n';
   for (const auto& row : rows_) {
@@ -137,7 +146,10 @@ void TableWriter::write_csv(std::ostream& out) const {
 }
 
 void TableWriter::write_json(std::ostream& out) const {
-  out << "[";
+  out << "{\"program\": \"splash\", \"version\": " << json_string(SPLASH_VERSION_STRING) << ", \"commit\": "
+      << json_string(build_commit);
+  if (!model_.empty()) out << ", \"model\": " << json_string(model_);
+  out << ", \"rows\": [";
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     out << (r ? ",\n " : "\n ") << "{";
     for (std::size_t i = 0; i < columns_.size(); ++i) {
@@ -146,7 +158,7 @@ void TableWriter::write_json(std::ostream& out) const {
     }
     out << "}";
   }
-  out << (rows_.empty() ? "]\n" : "\n]\n");
+  out << (rows_.empty() ? "]}\n" : "\n]}\n");
 }
 
 }  // namespace splash::cli

@@ -53,11 +53,22 @@ int count_lines(const std::string& s) {
   return n;
 }
 
+const std::string version_pattern =
+    "splash [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ([0-9a-f]{7,40}|[^ ]*-g[0-9a-f]+|unknown)(-dirty)?\\)";
+
+/// `csv` without its first line, which must be the provenance comment naming `model` (none: "").
+std::string csv_body(const std::string& csv, const std::string& model) {
+  const std::string first = csv.substr(0, csv.find('\n'));
+  const std::string model_part = model.empty() ? "" : ", model " + model;
+  EXPECT_TRUE(std::regex_match(first, std::regex("# " + version_pattern + model_part))) << first;
+  return csv.substr(csv.find('\n') + 1);
+}
+
 TEST(CliEval, Fig10CheckValueAsCsv) {
   // Every digit: the same operations evaluated independently in Python give these doubles.
   const CliRun r = splash("eval --fr 60 --theta 10 --co 10 --omega 0.05 --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out,
+  EXPECT_EQ(csv_body(r.out, "ralaiarisoa2022"),
             "Fr,theta_deg,Co,Omega,e,e_z,N_ej,Fr_c,N0,Fr_star,regime\n"
             "60,10,10,0.05,0.7449733120798101,1.5776311449430902,6.836700086241033,19.362636609178416,"
             "0.1682368026805888,37.185018473088554,cohesive\n");
@@ -68,10 +79,11 @@ TEST(CliEval, UncertaintyAddsTheTwoBands) {
   // band holds the mean band and the packings' spread, so it is the wider.
   const CliRun r = splash("eval --model dem2d-moist --fr 20,80 --theta 10 --co 10 --omega 0.01 --uncertainty --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+  const std::string body = csv_body(r.out, "dem2d-moist");
+  EXPECT_EQ(body.substr(0, body.find('\n')),
             "Fr,theta_deg,Co,Omega,e,e_z,N_ej,Fr_c,N0,Fr_star,regime,N_ej_mean_sd,N_ej_bed_sd,e_mean_sd,e_bed_sd,e_z_mean_sd,"
             "e_z_bed_sd");
-  EXPECT_EQ(count_lines(r.out), 3);
+  EXPECT_EQ(count_lines(body), 3);
   const CliRun none = splash("eval --fr 20 --theta 10 --uncertainty");
   EXPECT_EQ(none.status, 2);
   EXPECT_NE(none.err.find("--uncertainty: model 'ralaiarisoa2022' states no uncertainty bands"), std::string::npos) << none.err;
@@ -80,7 +92,7 @@ TEST(CliEval, UncertaintyAddsTheTwoBands) {
 TEST(CliEval, SweepsTabulateEveryCombination) {
   const CliRun r = splash("eval --fr 10:120:10 --theta 10,40 --co 0,100 --omega 0.01 --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(count_lines(r.out), 1 + 12 * 2 * 2);
+  EXPECT_EQ(count_lines(csv_body(r.out, "ralaiarisoa2022")), 1 + 12 * 2 * 2);
   EXPECT_NE(r.out.find("\n120,40,100,0.01,"), std::string::npos);
 }
 
@@ -93,11 +105,15 @@ TEST(CliEval, TableIsAlignedAndReadable) {
 }
 
 TEST(CliEval, JsonIsMachineReadable) {
+  // An object: what wrote it (program, version, commit, model) beside the rows.
   const CliRun r = splash("eval --fr 52 --theta 10 --format json");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("[\n {\"Fr\": 52, \"theta_deg\": 10, ", 0), 0u) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("^\\{\"program\": \"splash\", \"version\": \"[0-9]+\\.[0-9]+\\.[0-9]+\", "
+                                                  "\"commit\": \"[^\"]+\", \"model\": \"ralaiarisoa2022\", \"rows\": \\[\n "
+                                                  "\\{\"Fr\": 52, \"theta_deg\": 10, ")))
+      << r.out;
   EXPECT_NE(r.out.find("\"N_ej\": 10.858360248647646"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\"regime\": \"cohesionless\"}\n]\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"regime\": \"cohesionless\"}\n]}\n"), std::string::npos) << r.out;
 }
 
 TEST(CliEval, SIInputsGiveTheSameAsDimensionless) {
@@ -175,6 +191,8 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"sample -n 1 --seed -1 --fr 20 --theta 10", "--seed: '-1' is not a whole number in [0, 2^64)"},
                     BadInput{"sample -n 1 --seed 18446744073709551616 --fr 20 --theta 10", "is not a whole number in [0, 2^64)"},
                     BadInput{"sample --fr 20 --theta 10 --model beladjine2007", "gives means only"},
+                    BadInput{"sample --fr 20 --theta 10 --format json", "--format 'json': expected csv or jsonl"},
+                    BadInput{"sample --fr 20 --theta 10 --format jsonl --ejecta e.csv", "every event carries its ejecta"},
                     BadInput{"moments --fr-distribution gamma:3 --theta 10", "unknown family 'gamma'"},
                     BadInput{"moments --fr-distribution lognormal:3 --theta 10", "takes 2 parameters"},
                     BadInput{"moments --fr-distribution lognormal:3,x:0.3 --theta 10", "'x' is not a number"},
@@ -212,7 +230,8 @@ TEST_P(CliWriteError, AFullDiskGivesExitOneAndSaysSo) {
 INSTANTIATE_TEST_SUITE_P(EverySubcommand, CliWriteError,
                          testing::Values("eval --fr 10 --theta 10", "eval --fr 10 --theta 10 --format json",
                                          "moments --fr 10 --theta 10", "models", "models --format json",
-                                         "sample -n 5 --fr 20 --theta 10", "--help", "sample --help", "--version"));
+                                         "sample -n 5 --fr 20 --theta 10", "sample -n 5 --fr 20 --theta 10 --format jsonl",
+                                         "--help", "sample --help", "--version"));
 
 TEST(CliWriteError, AnEjectaFileThatCannotBeWrittenGivesExitOne) {
   const CliRun r = splash("sample -n 5 --fr 20 --theta 10 --ejecta /dev/full");
@@ -244,8 +263,8 @@ TEST(CliSample, EventsAndTheirEjectaAreReproducibleAndEnergyBounded) {
   const std::string args = "sample -n 300 --seed 5 --fr 40 --theta 12 --model dem2d-dry --ejecta " + ejecta;
   const CliRun r = splash(args);
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<std::string> events = lines_of(r.out);
-  const std::vector<std::string> grains = lines_of(slurp(ejecta));
+  const std::vector<std::string> events = lines_of(csv_body(r.out, "dem2d-dry"));
+  const std::vector<std::string> grains = lines_of(csv_body(slurp(ejecta), "dem2d-dry"));
   ASSERT_EQ(events.size(), 301u);
   EXPECT_EQ(events[0], "event,Fr,theta_deg,Co,Omega,rebound,e,rebound_vx,rebound_vz,rebound_angle_deg,n_ej,energy_limited");
   EXPECT_EQ(grains[0], "event,vx,vz,speed,angle_deg");
@@ -270,15 +289,57 @@ TEST(CliSample, EventsAndTheirEjectaAreReproducibleAndEnergyBounded) {
   std::remove(ejecta.c_str());
 }
 
+TEST(CliSample, JsonLinesCarryTheSameEventsAsCsvWithTheirEjecta) {
+  // One object per line, the same draws as the CSV (same seed), each event's ejecta velocities as
+  // arrays as long as its n_ej and equal to the ejecta CSV's rows; no rebound: null, not 0.
+  const std::string ejecta = testing::TempDir() + "splash_cli_jsonl_ejecta_" + std::to_string(getpid()) + ".csv";
+  const std::string impact = "-n 40 --seed 9 --fr 25 --theta 30 --model dem2d-moist --co 100 --omega 0.01";
+  const auto csv = lines_of(csv_body(splash("sample " + impact + " --ejecta " + ejecta).out, "dem2d-moist"));
+  const auto grains = lines_of(csv_body(slurp(ejecta), "dem2d-moist"));
+  const CliRun r = splash("sample " + impact + " --format jsonl");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto lines = lines_of(r.out);
+  ASSERT_EQ(lines.size(), 40u);
+  ASSERT_EQ(csv.size(), 41u);
+  const std::regex event_pattern(
+      "\\{\"event\": ([0-9]+), \"Fr\": 25, \"theta_deg\": 30, \"Co\": 100, \"Omega\": 0.01, \"rebound\": (true|false), "
+      "\"e\": ([^,]+), \"rebound_vx\": ([^,]+), \"rebound_vz\": ([^,]+), \"rebound_angle_deg\": ([^,]+), \"n_ej\": ([0-9]+), "
+      "\"energy_limited\": (true|false), \"ejecta_vx\": \\[([^\\]]*)\\], \"ejecta_vz\": \\[([^\\]]*)\\]\\}");
+  std::size_t grain = 1, no_rebound = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(lines[i], m, event_pattern)) << lines[i];
+    const auto row = csv_numbers(csv[i + 1]);
+    EXPECT_EQ(std::stod(m[1]), row[0]);
+    EXPECT_EQ(m[2] == "true", row[5] == 1.0) << lines[i];
+    if (m[2] == "true") {
+      EXPECT_EQ(std::stod(m[3]), row[6]);
+      EXPECT_EQ(std::stod(m[4]), row[7]);
+    } else {
+      ++no_rebound;
+      EXPECT_EQ(m[3], "null");
+      EXPECT_EQ(m[6], "null");
+    }
+    const std::size_t n = std::stoul(m[7]);
+    EXPECT_EQ(static_cast<double>(n), row[10]);
+    const auto vx = csv_numbers(std::regex_replace(std::string(m[9]), std::regex(", "), ","));
+    ASSERT_EQ(n == 0 ? 0u : vx.size(), n) << lines[i];
+    for (std::size_t k = 0; k < n; ++k, ++grain) EXPECT_EQ(vx[k], csv_numbers(grains[grain])[1]) << lines[i];
+  }
+  EXPECT_EQ(grain, grains.size());
+  EXPECT_GT(no_rebound, 0u) << "Co = 100 at Fr = 25 traps some grains: the null branch must be exercised";
+  std::remove(ejecta.c_str());
+}
+
 TEST(CliSample, MeanEjectaCountIsEq10sAndMomentsAgree) {
   // Over 20,000 events the mean n_ej lies within 5 standard errors of `splash eval`'s N_ej (Eq. 10),
   // and `splash moments` gives that N_ej to the digit.
-  const double n_ej = csv_numbers(lines_of(splash("eval --fr 40 --theta 30 --model dem2d-dry --format csv").out)[1])[6];
-  const auto moments = lines_of(splash("moments --fr 40 --theta 30 --model dem2d-dry --format csv").out);
+  const double n_ej = csv_numbers(lines_of(csv_body(splash("eval --fr 40 --theta 30 --model dem2d-dry --format csv").out, "dem2d-dry"))[1])[6];
+  const auto moments = lines_of(csv_body(splash("moments --fr 40 --theta 30 --model dem2d-dry --format csv").out, "dem2d-dry"));
   ASSERT_EQ(moments.size(), 2u);
   const auto m = csv_numbers(moments[1]);
   EXPECT_NEAR(m[11], n_ej, 1e-12 * n_ej);  // N_mean
-  const auto events = lines_of(splash("sample -n 20000 --seed 3 --fr 40 --theta 30 --model dem2d-dry").out);
+  const auto events = lines_of(csv_body(splash("sample -n 20000 --seed 3 --fr 40 --theta 30 --model dem2d-dry").out, "dem2d-dry"));
   double sum = 0.0;
   for (std::size_t i = 1; i < events.size(); ++i) sum += csv_numbers(events[i])[10];
   const double mean = sum / 20000.0;
@@ -288,7 +349,7 @@ TEST(CliSample, MeanEjectaCountIsEq10sAndMomentsAgree) {
 TEST(CliMoments, AveragesOverASpeedDistribution) {
   const CliRun r = splash("moments --fr-distribution lognormal:3.4:0.3 --theta 12,40 --model dem2d-dry --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = lines_of(r.out);
+  const auto rows = lines_of(csv_body(r.out, "dem2d-dry"));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1].rfind("lognormal:3.4:0.3,12,0,0,", 0), 0u) << rows[1];
   EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), ','), std::count(rows[1].begin(), rows[1].end(), ','));
@@ -299,13 +360,14 @@ TEST(CliMoments, TabulatesOverListsOfADistributionsParameters) {
   // distribution, and each row equal to that distribution asked alone.
   const CliRun r = splash("moments --fr-distribution lognormal:3,3.4:0.2,0.3 --theta 12 --model dem2d-dry --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = lines_of(r.out);
+  const auto rows = lines_of(csv_body(r.out, "dem2d-dry"));
   ASSERT_EQ(rows.size(), 5u);
   const char* labels[] = {"lognormal:3:0.2", "lognormal:3:0.3", "lognormal:3.4:0.2", "lognormal:3.4:0.3"};
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(rows[i + 1].rfind(std::string(labels[i]) + ",12,0,0,", 0), 0u) << rows[i + 1];
-    const auto alone = lines_of(
-        splash(std::string("moments --fr-distribution ") + labels[i] + " --theta 12 --model dem2d-dry --format csv").out);
+    const auto alone = lines_of(csv_body(
+        splash(std::string("moments --fr-distribution ") + labels[i] + " --theta 12 --model dem2d-dry --format csv").out,
+        "dem2d-dry"));
     ASSERT_EQ(alone.size(), 2u);
     EXPECT_EQ(alone[1], rows[i + 1]);
   }
@@ -315,6 +377,7 @@ TEST(CliMoments, TabulatesOverListsOfADistributionsParameters) {
 TEST(CliModels, ListsEveryBuiltinWithItsSource) {
   const CliRun r = splash("models --format csv");
   ASSERT_EQ(r.status, 0) << r.err;
+  csv_body(r.out, "");  // the provenance line, without a model
   EXPECT_NE(r.out.find("beladjine2007,experiment,no,-,"), std::string::npos) << r.out;  // cohesion, distributions
   EXPECT_NE(r.out.find("ralaiarisoa2022,publication,yes,splash,"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("kok2009,publication,yes,kok-renno-2009,\"[0, 120]\",\"[1, 90]\","), std::string::npos) << r.out;
@@ -339,9 +402,7 @@ TEST(CliVersion, NamesTheProgramTheLibraryVersionAndTheCommit) {
   const CliRun r = splash("--version");
   EXPECT_EQ(r.status, 0) << r.err;
   // "splash 0.1.0 (commit 1a2b3c4d5e6f)", "-dirty" for a tree with changes, "unknown" outside git.
-  EXPECT_TRUE(std::regex_match(r.out, std::regex("splash [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ([0-9a-f]{7,40}|[^ ]*-g[0-9a-f]+)(-dirty)?\\)\n|"
-                                                 "splash [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit unknown\\)\n")))
-      << r.out;
+  EXPECT_TRUE(std::regex_match(r.out, std::regex(version_pattern + "\n"))) << r.out;
 }
 
 TEST(CliHelp, HelpEverywhereExitsZero) {

@@ -33,6 +33,10 @@ grep -q "^n_ej 6.8367" "$work/c.out"
 # The installed CLI and model files.
 "$prefix/bin/splash" eval --model "$prefix/share/splash/models/beladjine2007.toml" --fr 60 --theta 40 --format csv \
   | grep -q ",5.338841120426014,40,"
+# Bash completion where bash-completion looks for it, by each program's name.
+for program in splash splash-calibrate; do
+  bash -c "source '$prefix/share/bash-completion/completions/$program' && complete -p $program" | grep -q _splash_complete
+done
 # The examples (examples/README.md), each built the way its language's users build, against the prefix
 # only; all four must print the same numbers.
 examples="$consumer_dir/../../../examples"

@@ -19,9 +19,16 @@ import splash
 SPLASH_CLI = None
 
 
+def csv_rows(lines):
+    """The rows of the CLI's CSV, after its provenance comment line (which names the program)."""
+    lines = list(lines)
+    assert lines[0].startswith("# splash "), lines[0]
+    return list(csv.DictReader(lines[1:]))
+
+
 def cli_table(*args):
     out = subprocess.run([SPLASH_CLI, "eval", "--format", "csv", *args], check=True, capture_output=True, text=True).stdout
-    return list(csv.DictReader(io.StringIO(out)))
+    return csv_rows(io.StringIO(out))
 
 
 def radians(deg):
@@ -140,7 +147,7 @@ class Errors(unittest.TestCase):
 
 def cli_csv(command, *args):
     out = subprocess.run([SPLASH_CLI, command, *args], check=True, capture_output=True, text=True).stdout
-    return list(csv.DictReader(io.StringIO(out)))
+    return csv_rows(io.StringIO(out))
 
 
 class Events(unittest.TestCase):
@@ -152,7 +159,7 @@ class Events(unittest.TestCase):
             rows = cli_csv("sample", "-n", "500", "--seed", "11", "--fr", "40", "--theta", "12", "--model", "dem2d-dry",
                            "--ejecta", ejecta_csv)
             with open(ejecta_csv) as f:
-                grains = list(csv.DictReader(f))
+                grains = csv_rows(f)
         bed = splash.Model("dem2d-dry").bed(0, 0)
         ev = bed.sample(np.full(500, 40.0), radians(12), splash.Generator(11))
         self.assertEqual(len(ev), 500)
