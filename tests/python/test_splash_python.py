@@ -7,6 +7,7 @@ numpy broadcasting, and the library's messages as Python exceptions.
 import csv
 import io
 import math
+import pathlib
 import subprocess
 import sys
 import unittest
@@ -100,6 +101,40 @@ class NumpyArrays(unittest.TestCase):
         self.assertEqual(model.rebound(np.radians([[10.0, 20.0]]))[0].shape, (1, 2))
         self.assertEqual(model.ejecta([60.0], radians(10)).shape, (1,))  # an array of one stays one
         self.assertEqual(model.ejecta(60.0, radians(10), np.array([1.0, 100.0]), 0.01).shape, (2,))
+
+    def test_beds_thresholds_details_and_bands_broadcast_over_co_and_omega(self):
+        # Each element is what the scalar call gives, bit for bit; the shape is the broadcast one.
+        model = splash.Model("dem2d-moist")
+        co, omega = np.array([[1.0], [100.0]]), np.array([0.005, 0.01, 0.05])
+        beds = model.bed(co, omega)
+        self.assertEqual(beds.shape, (2, 3))
+        self.assertEqual(repr(beds[1, 2]), "splash.Bed('dem2d-moist', co=100, omega=0.05)")
+        thresholds = model.threshold(co, omega)
+        self.assertEqual(thresholds.shape, (2, 3))
+        self.assertEqual(thresholds[1, 2], model.bed(100.0, 0.05).threshold)
+        self.assertIs(type(model.threshold(100.0, 0.05)), float)
+        self.assertGreater(thresholds[1, 1], thresholds[0, 1])  # Co = 100 holds the grains more than Co = 1 (Eq. 22)
+        detail = model.ejecta_detail(40.0, radians(20), co, omega)
+        self.assertEqual(detail["n_ej"].shape, (2, 3))
+        self.assertEqual(detail["n_ej"][0, 2], model.ejecta(40.0, radians(20), 1.0, 0.05))
+        self.assertEqual(str(detail["regime"][1, 0]), model.ejecta_detail(40.0, radians(20), 100.0, 0.005)["regime"])
+        bands = model.uncertainty_bands([20.0, 40.0], radians(10), 100.0, 0.01)
+        self.assertEqual(bands["n_ej_bed_sd"][1], model.uncertainty_bands(40.0, radians(10), 100.0, 0.01)["n_ej_bed_sd"])
+
+    def test_the_public_api_is_typed_and_documented_with_units(self):
+        import inspect, typing
+        for function in (splash.Model.ejecta, splash.Model.rebound, splash.Model.bed, splash.Model.threshold,
+                         splash.Model.uncertainty_bands, splash.Bed.ejecta, splash.Bed.sample, splash.Bed.moments,
+                         splash.Bed.moments_over, splash.froude_number, splash.cohesion_number):
+            hints = typing.get_type_hints(function)
+            self.assertIn("return", hints, function.__qualname__)
+            doc = inspect.getdoc(function)
+            self.assertIn("Returns\n-------", doc, function.__qualname__)
+            self.assertIn("Parameters\n----------", doc, function.__qualname__)
+        self.assertIn("radians, in [1e-6, pi/2]", inspect.getdoc(splash.Model.ejecta))
+        self.assertIn("m/s", inspect.getdoc(splash.froude_number))
+        package = pathlib.Path(splash.__file__).parent
+        self.assertTrue((package / "py.typed").exists(), "the package is typed (PEP 561)")
 
     def test_detail_of_one_impact(self):
         d = splash.Model().ejecta_detail(60, radians(10), co=100, omega=0.01)

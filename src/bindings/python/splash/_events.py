@@ -1,4 +1,6 @@
 """Splash events over the C API: generators, batched sampling into numpy arrays, moments."""
+from __future__ import annotations
+
 import ctypes
 
 import numpy as np
@@ -36,34 +38,60 @@ _moments_over = _declare("splash_bed_moments_over", _vp, ctypes.c_int32, ctypes.
 
 
 class Generator:
-    """The library's random generator (xoshiro256**): the same seed gives the same events on every
-    platform. Give each thread its own (different seeds, or split())."""
+    """The library's random generator (xoshiro256**, seeded by splitmix64).
 
-    def __init__(self, seed=1, _handle=None):
+    Parameters
+    ----------
+    seed : int, optional
+        Any integer; it is taken modulo 2^64. The same seed gives the same events wherever libm gives
+        the same values (checked on glibc).
+
+    Notes
+    -----
+    Not thread-safe: give each thread its own (different seeds, or :meth:`split`).
+    """
+
+    def __init__(self, seed: int = 1, _handle=None) -> None:
         if _handle is None:
             _handle = _vp()
             _check(_generator_open(int(seed) & 0xFFFFFFFFFFFFFFFF, ctypes.byref(_handle)))
         self._handle = _handle
 
-    def __del__(self):
+    def __del__(self) -> None:
         if getattr(self, "_handle", None):
             _generator_free(self._handle)
             self._handle = None
 
-    def split(self):
-        """A generator for another stream, seeded from this one's next draw."""
+    def split(self) -> "Generator":
+        """A generator for another, independent stream, seeded from this one's next draw."""
         handle = _vp()
         _check(_generator_split(self._handle, ctypes.byref(handle)))
         return Generator(_handle=handle)
 
 
 class Events:
-    """Splash events in flat arrays (velocities in sqrt(g d), x along the impact's horizontal motion,
-    z up): per event rebound (bool), rebound_vx, rebound_vz, ejecta_count, energy_limited (bool: the
-    energy bound changed the event); per ejected grain ejecta_vx, ejecta_vz and event (its event's
-    index)."""
+    """Splash events in flat arrays (made by :meth:`Bed.sample`).
 
-    def __init__(self, rebound, rebound_vx, rebound_vz, ejecta_count, energy_limited, ejecta_vx, ejecta_vz):
+    Velocities are in units of sqrt(g d), x along the impact's horizontal motion, z up.
+
+    Attributes
+    ----------
+    rebound : ndarray of bool
+        Per event: whether the impacting grain rebounds.
+    rebound_vx, rebound_vz : ndarray of float
+        Per event: its rebound velocity (0 without a rebound).
+    ejecta_count : ndarray of int32
+        Per event: the number of ejected grains.
+    energy_limited : ndarray of bool
+        Per event: whether the energy bound changed the event.
+    ejecta_vx, ejecta_vz : ndarray of float
+        Per ejected grain: its velocity.
+    event : ndarray of int
+        Per ejected grain: the index of its event.
+    """
+
+    def __init__(self, rebound: np.ndarray, rebound_vx: np.ndarray, rebound_vz: np.ndarray, ejecta_count: np.ndarray,
+                 energy_limited: np.ndarray, ejecta_vx: np.ndarray, ejecta_vz: np.ndarray) -> None:
         self.rebound = rebound
         self.rebound_vx = rebound_vx
         self.rebound_vz = rebound_vz
@@ -73,8 +101,11 @@ class Events:
         self.ejecta_vz = ejecta_vz
         self.event = np.repeat(np.arange(ejecta_count.size), ejecta_count)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return self.rebound.size
+
+    def __repr__(self) -> str:
+        return f"splash.Events({len(self)} events, {self.ejecta_vx.size} ejected grains)"
 
 
 def has_distributions(model_handle):
