@@ -33,6 +33,15 @@ endif()
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
+# Python: the interpreter that installs the package and runs the calibration reports (Debian's, which
+# has python3-numpy and python3-matplotlib, rather than whichever python3 comes first on PATH; the
+# environment variable SPLASH_PYTHON overrides it when a report runs), and where the package goes.
+set(SPLASH_PYTHON_INTERPRETER "/usr/bin/python3" CACHE FILEPATH "Python 3 (with numpy, matplotlib) for the package and the reports")
+set(SPLASH_PYTHON_DIR "" CACHE STRING
+    "The Python package's folder relative to the install prefix; empty: the installing interpreter's own folder under the prefix")
+# Where the package goes when the interpreter searches no folder under the prefix (then PYTHONPATH names it).
+set(SPLASH_PYTHON_FALLBACK_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # Where the build writes splash_build_id.hpp (the commit, for the CLIs' --version; src/CMakeLists.txt).

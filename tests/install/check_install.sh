@@ -73,6 +73,15 @@ cp -r "$consumer_dir/../../../results/reference-check-grain" "$work/fit's input"
 grep -q "^report: $work/report's ($prefix/share/splash/report/sec3_report.py)$" "$work/fit.log" || { cat "$work/fit.log"; exit 1; }
 [[ -s "$work/report's/report.md" && -s "$work/report's/fig2a_restitution.png" ]]
 
+# The Python package goes where the installing interpreter looks under the prefix (Debian's python3:
+# PREFIX/lib/python3.X/dist-packages for /usr/local): an interpreter that searches a folder under a
+# second prefix gets the package there, and imports it with its library from that prefix.
+site="$work/prefix2/lib/python3-site/site-packages"
+mkdir -p "$site"
+PYTHONPATH="$site" cmake --install "$build_dir" --prefix "$work/prefix2" >/dev/null
+[[ -f "$site/splash/__init__.py" && ! -e "$work/prefix2/lib/python3/dist-packages" ]] || { echo "package not in $site"; exit 1; }
+PYTHONPATH="$site" /usr/bin/python3 -c "import splash; assert splash.__file__.startswith('$site'), splash.__file__; print('python package where the interpreter looks:', splash.Model('dem2d-dry').bed(0, 0).threshold)"
+
 # The Python package against the installed library and CLI.
 (cd "$work" && PYTHONPATH="$python_dir" /usr/bin/python3 "$consumer_dir/../../python/test_splash_python.py" "$prefix/bin/splash")
 

@@ -1,12 +1,24 @@
-# The Python package `splash` (ctypes over the C API): installed into
-# PREFIX/lib/python3/dist-packages/splash, with the relative path from the package to the installed
-# libsplash written into _install.py so that the installed copy finds its own library (relocatable).
-set(SPLASH_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
-    "Where the Python package is installed, relative to the prefix")
-install(FILES splash/__init__.py splash/_capi.py splash/_events.py splash/_library.py splash/py.typed DESTINATION "${SPLASH_PYTHON_DIR}/splash")
+# The Python package `splash` (ctypes over the C API), installed where the installing interpreter
+# (SPLASH_PYTHON_INTERPRETER) looks under the install prefix, decided at install time because the
+# prefix is (install_dir.py; SPLASH_PYTHON_DIR overrides it), with the relative path from the package to
+# the installed libsplash written into _install.py so that the installed copy finds its own library
+# (the prefix can be moved).
+set(package_files "${CMAKE_CURRENT_SOURCE_DIR}/splash/__init__.py" "${CMAKE_CURRENT_SOURCE_DIR}/splash/_capi.py"
+    "${CMAKE_CURRENT_SOURCE_DIR}/splash/_events.py" "${CMAKE_CURRENT_SOURCE_DIR}/splash/_library.py"
+    "${CMAKE_CURRENT_SOURCE_DIR}/splash/py.typed")
 install(CODE "
-  file(RELATIVE_PATH rel \"\${CMAKE_INSTALL_PREFIX}/${SPLASH_PYTHON_DIR}/splash\"
-       \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/libsplash.so.${PROJECT_VERSION_MAJOR}\")
-  file(WRITE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${SPLASH_PYTHON_DIR}/splash/_install.py\"
+  set(python_dir \"${SPLASH_PYTHON_DIR}\")
+  if(python_dir STREQUAL \"\")
+    execute_process(COMMAND \"${SPLASH_PYTHON_INTERPRETER}\" \"${CMAKE_CURRENT_SOURCE_DIR}/install_dir.py\"
+                            \"\${CMAKE_INSTALL_PREFIX}\" \"${SPLASH_PYTHON_FALLBACK_DIR}\"
+                    OUTPUT_VARIABLE python_dir OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE failed)
+    if(failed OR python_dir STREQUAL \"\")
+      set(python_dir \"${SPLASH_PYTHON_FALLBACK_DIR}\")
+    endif()
+  endif()
+  set(package \"\${CMAKE_INSTALL_PREFIX}/\${python_dir}/splash\")
+  file(INSTALL ${package_files} DESTINATION \"\${package}\")
+  file(RELATIVE_PATH rel \"\${package}\" \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/libsplash.so.${PROJECT_VERSION_MAJOR}\")
+  file(WRITE \"\$ENV{DESTDIR}\${package}/_install.py\"
        \"# Written by cmake --install: where libsplash is, relative to this package.\\nLIBRARY_FROM_PACKAGE = '\${rel}'\\n\")
 ")
