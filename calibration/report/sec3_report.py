@@ -17,7 +17,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from model_laws import PAPER_LAW  # noqa: E402  (beside this script)
+from figure_caption import save_with_caption  # noqa: E402  (beside this script)
+from model_laws import PAPER_LAW  # noqa: E402
 from results_io import load_impacts, mean_se  # noqa: E402
 from validation_report import section as validation_section  # noqa: E402
 
@@ -31,7 +32,7 @@ def paper_rebound(sin_theta, which):
     return PAPER_LAW.model.rebound(np.arcsin(np.clip(sin_theta, 0.0, 1.0)))[which]
 
 
-def restitution_figure(impacts, fit, key, law, paper_law, ylabel, path):
+def restitution_figure(impacts, folders, key, law, paper_law, ylabel, path):
     by = defaultdict(list)
     for r in impacts:
         if r["rebound"]:
@@ -53,12 +54,10 @@ def restitution_figure(impacts, fit, key, law, paper_law, ylabel, path):
     ax.set_xlabel(r"$\theta_i$ (deg)")
     ax.set_ylabel(ylabel)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save_with_caption(fig, path, [r for r in impacts if r["rebound"] and r["fr"] >= 20], folders)
 
 
-def ejecta_figure(impacts, fit, path):
+def ejecta_figure(impacts, folders, fit, path):
     by = defaultdict(list)
     for r in impacts:
         by[(r["theta"], r["fr"])].append(r["n_ej"])
@@ -88,9 +87,7 @@ def ejecta_figure(impacts, fit, path):
     ax.set_xlabel(r"Fr = $V_i/\sqrt{gd}$")
     ax.set_ylabel(r"$\bar N_{ej}$")
     ax.legend(fontsize=7, loc="lower right", title="solid: this fit; dotted: paper", title_fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save_with_caption(fig, path, impacts, folders)
 
 
 def report(impacts, fit, out):
@@ -163,11 +160,12 @@ def main():
         fit = json.load(f)
     os.makedirs(a.out, exist_ok=True)
     A, B, Az, Bz = (fit[k]["value"] for k in ("A", "B", "A_z", "B_z"))
-    restitution_figure(impacts, fit, "e", lambda s: A - B * s, lambda s: paper_rebound(s, 0),
+    folders = [a.results]
+    restitution_figure(impacts, folders, "e", lambda s: A - B * s, lambda s: paper_rebound(s, 0),
                        r"$\bar e$", os.path.join(a.out, "fig2a_restitution.png"))
-    restitution_figure(impacts, fit, "e_z", lambda s: Az / s - Bz, lambda s: paper_rebound(s, 1),
+    restitution_figure(impacts, folders, "e_z", lambda s: Az / s - Bz, lambda s: paper_rebound(s, 1),
                        r"$\bar e_z$", os.path.join(a.out, "fig2b_vertical_restitution.png"))
-    ejecta_figure(impacts, fit, os.path.join(a.out, "fig3_ejecta.png"))
+    ejecta_figure(impacts, folders, fit, os.path.join(a.out, "fig3_ejecta.png"))
     report(impacts, fit, a.out)
 
 

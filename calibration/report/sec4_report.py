@@ -25,7 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.ticker import LogLocator, NullFormatter, FuncFormatter  # noqa: E402
 import numpy as np  # noqa: E402
-from model_laws import PAPER_LAW, Law  # noqa: E402  (beside this script)
+from figure_caption import save_with_caption  # noqa: E402  (beside this script)
+from model_laws import PAPER_LAW, Law  # noqa: E402
 from results_io import load_impacts, mean_se  # noqa: E402
 from validation_report import section as validation_section  # noqa: E402
 
@@ -58,7 +59,7 @@ def lines_of(fit, variable, fixed):
     return sorted((l for l in fit["lines"] if l[key_fixed] == fixed and l[key_var] > 0), key=lambda l: l[key_var])
 
 
-def ejecta_figure(impacts, fit, law, variable, fixed, theta, path, title):
+def ejecta_figure(impacts, folders, fit, law, variable, fixed, theta, path, title):
     """Figs. 5 and 8: N_ej against Fr per bed of the series, with each bed's line; inset against Fr*."""
     key = "co" if variable == "Co" else "omega"
     other = "omega" if variable == "Co" else "co"
@@ -97,15 +98,13 @@ def ejecta_figure(impacts, fit, law, variable, fixed, theta, path, title):
     ax.set_ylabel("mean N_ej")
     ax.set_title(title, fontsize=9)
     ax.legend(fontsize=7, loc="lower right")
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save_with_caption(fig, path, [r for r in impacts if r["theta"] == theta and r[other] == fixed], folders)
 
 
 PACKING_MARKERS = ("s", "D", "v")
 
 
-def threshold_figure(fit, law, variable, fixed, theta, path):
+def threshold_figure(impacts, folders, fit, law, variable, fixed, theta, path):
     """Figs. 6 and 9: Fr_c and (inset) N0 against Co or Omega, with this fit's broken power laws, the
     combined law, the paper's law and (Fig. 6) the energetic estimate of Eq. 31."""
     series = next((s for s in fit["series"] if s["variable"] == variable and s["fixed"] == fixed), None)
@@ -156,12 +155,11 @@ def threshold_figure(fit, law, variable, fixed, theta, path):
     ax.set_xlabel(r"$Co$" if variable == "Co" else r"$\Omega$ (mass fraction)")
     ax.set_ylabel(r"threshold $Fr_c$")
     ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))  # outside: the data fill the axes
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    other = "omega" if variable == "Co" else "co"
+    save_with_caption(fig, path, [r for r in impacts if r["theta"] == theta and r[other] == fixed], folders)
 
 
-def rebound_figure(impacts, law, fixed_omega, path):
+def rebound_figure(impacts, folders, law, fixed_omega, path):
     """Fig. 4: e and e_z at Fr = 60 against Co, one curve per angle; lines: Eqs. 8-9, this fit's and the
     paper's."""
     by = defaultdict(list)  # (packing, theta, Co): the rebounds; each packing its own curves
@@ -193,13 +191,11 @@ def rebound_figure(impacts, law, fixed_omega, path):
     axes[0].legend(fontsize=7)
     fig.suptitle(f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound; dash-dot: "
                  "the paper's" + ("; open markers: other packings)" if len(packings) > 1 else ")"), fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save_with_caption(fig, path, [r for rows in by.values() for r in rows], folders)
     return True
 
 
-def rescaled_figure(impacts, fixed_omega, path):
+def rescaled_figure(impacts, folders, fixed_omega, path):
     """Fig. 7: N_ej / (1 - e^2) at each angle and Co (e the bed's own mean at that angle)."""
     by = defaultdict(list)
     for r in impacts:
@@ -238,13 +234,11 @@ def rescaled_figure(impacts, fixed_omega, path):
     first = ax.legend(fontsize=7, loc="upper left", title=r"$Co$", title_fontsize=7)
     ax.add_artist(first)
     ax.legend(handles=angle_handles + paper_handle, fontsize=7, loc="lower right")
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save_with_caption(fig, path, [r for rows in by.values() for r in rows], folders)
     return True
 
 
-def check_figure(checks, law, theta, path):
+def check_figure(checks, folders, law, theta, path):
     """Fig. 10: beds not fitted on, against the combined law's prediction (Eq. 25)."""
     rows = []
     fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -265,9 +259,7 @@ def check_figure(checks, law, theta, path):
     ax.set_xlabel("Fr")
     ax.set_ylabel("mean N_ej")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save_with_caption(fig, path, [r for r in checks if r["theta"] == theta], folders)
     return rows
 
 
@@ -318,24 +310,24 @@ def main():
     co_series = [s for s in fit["series"] if s["variable"] == "Co"]
     omega_series = [s for s in fit["series"] if s["variable"] == "Omega"]
     for s in co_series:
-        if rebound_figure(impacts, law, s["fixed"], os.path.join(out, "fig4_rebound.png")):
+        if rebound_figure(impacts, args.results, law, s["fixed"], os.path.join(out, "fig4_rebound.png")):
             figures.append(("Fig. 4: rebound against Co", "fig4_rebound.png"))
-        ejecta_figure(impacts, fit, law, "Co", s["fixed"], theta, os.path.join(out, "fig5_ejecta_co.png"),
+        ejecta_figure(impacts, args.results, fit, law, "Co", s["fixed"], theta, os.path.join(out, "fig5_ejecta_co.png"),
                       f"theta = {theta:g} deg, Omega = {100 * s['fixed']:g} % (dashed: each bed's Eq. 10; dotted: the paper's law)")
-        threshold_figure(fit, law, "Co", s["fixed"], theta, os.path.join(out, "fig6_threshold_co.png"))
+        threshold_figure(impacts, args.results, fit, law, "Co", s["fixed"], theta, os.path.join(out, "fig6_threshold_co.png"))
         figures += [("Fig. 5: ejecta against Fr for each Co (inset: against Fr*)", "fig5_ejecta_co.png"),
                     ("Fig. 6: Fr_c and N0 (inset) against Co", "fig6_threshold_co.png")]
-        if rescaled_figure(impacts, s["fixed"], os.path.join(out, "fig7_rescaled.png")):
+        if rescaled_figure(impacts, args.results, s["fixed"], os.path.join(out, "fig7_rescaled.png")):
             figures.append(("Fig. 7: N_ej / (1 - e^2) for each angle and Co", "fig7_rescaled.png"))
         break  # one Co series is what the paper has
     for s in omega_series:
-        ejecta_figure(impacts, fit, law, "Omega", s["fixed"], theta, os.path.join(out, "fig8_ejecta_omega.png"),
+        ejecta_figure(impacts, args.results, fit, law, "Omega", s["fixed"], theta, os.path.join(out, "fig8_ejecta_omega.png"),
                       f"theta = {theta:g} deg, Co = {s['fixed']:g} (dashed: each bed's Eq. 10; dotted: the paper's law)")
-        threshold_figure(fit, law, "Omega", s["fixed"], theta, os.path.join(out, "fig9_threshold_omega.png"))
+        threshold_figure(impacts, args.results, fit, law, "Omega", s["fixed"], theta, os.path.join(out, "fig9_threshold_omega.png"))
         figures += [("Fig. 8: ejecta against Fr for each Omega (inset: against Fr*)", "fig8_ejecta_omega.png"),
                     ("Fig. 9: Fr_c and N0 (inset) against Omega", "fig9_threshold_omega.png")]
         break
-    check_rows = check_figure(checks, law, theta, os.path.join(out, "fig10_check.png")) if checks else []
+    check_rows = check_figure(checks, args.check, law, theta, os.path.join(out, "fig10_check.png")) if checks else []
     if check_rows:
         figures.append(("Fig. 10: beds not fitted on, against the prediction", "fig10_check.png"))
 
