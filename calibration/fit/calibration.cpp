@@ -60,9 +60,10 @@ double common_rise(const std::vector<FittedRun>& runs) {
   return rise;
 }
 
-void fit_distributions(Calibration& c, const Estimate& A, const Estimate& B, const Estimate& A_z, const Estimate& B_z) {
+/// The distributions about the fitted rebound (its bond energy on wet beds, of reference content omega0).
+void fit_distributions(Calibration& c, const splash::ReboundLaw& rebound, double omega0) {
   try {
-    c.events = fit_events(c.records, splash::ReboundLaw{A.value, B.value, A_z.value, B_z.value}, common_rise(c.runs));
+    c.events = fit_events(c.records, rebound, omega0, common_rise(c.runs));
   } catch (const FitError& e) {
     c.events_problem = e.what();
   }
@@ -78,7 +79,7 @@ void calibrate_dry(Calibration& c, const RecordsByPacking& by_packing, int boots
   DryFit f = fit_dry(c.records, bootstrap, run.run.seed);
   c.dry_packings = fit_each_packing<DryFit>(by_packing, [](const auto& r) { return fit_dry(r, 0); });
   add_packing_spread(f, c.dry_packings.fits, {&DryFit::A, &DryFit::B, &DryFit::A_z, &DryFit::B_z, &DryFit::fr_c, &DryFit::alpha});
-  fit_distributions(c, f.A, f.B, f.A_z, f.B_z);
+  fit_distributions(c, splash::ReboundLaw{f.A.value, f.B.value, f.A_z.value, f.B_z.value}, splash::CohesionLaw{}.omega0);
   c.dry = std::move(f);
 }
 
@@ -89,6 +90,7 @@ void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int boots
   add_packing_spread(f, packings,
                      {&CohesiveFit::A, &CohesiveFit::B, &CohesiveFit::A_z, &CohesiveFit::B_z, &CohesiveFit::fr_c0,
                       &CohesiveFit::alpha, &CohesiveFit::co_c0, &CohesiveFit::beta_frc, &CohesiveFit::beta_n0});
+  if (f.bond_energy.value > 0.0) add_packing_spread(f, packings, {&CohesiveFit::bond_energy});
   if (law == WetLaw::smooth) add_packing_spread(f, packings, {&CohesiveFit::onset_width, &CohesiveFit::gamma});
   // The Omega exponents' spread over the packings whose beds vary in Omega: a packing without such
   // beds keeps the paper's values, which are no sample of it.
@@ -101,7 +103,7 @@ void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int boots
     add_packing_spread(f, packings, {&CohesiveFit::co_c0_n0});
   }
   add_series_spread(f, c.wet_packings);
-  fit_distributions(c, f.A, f.B, f.A_z, f.B_z);
+  fit_distributions(c, splash::ReboundLaw{f.A.value, f.B.value, f.A_z.value, f.B_z.value, f.bond_energy.value}, f.omega0);
   c.wet = std::move(f);
 }
 

@@ -3,8 +3,10 @@
 #include "impact_fits.hpp"
 
 #include <splash/laws.hpp>
+#include <splash/units.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -313,17 +315,22 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
   const Impacts rebounds = rebounds_of(all);
   out.rebounds = rebounds.size();
 
-  // Eqs. 8-9 over every rebound.
-  const Result r8 = fit_restitution(rebounds), r9 = fit_vertical_restitution(rebounds);
-  const auto rebound_sd = bootstrap_spread(all, bootstrap, seed, [](const Impacts& s) {
-    const Impacts rb = rebounds_of(s);
-    const Result a = fit_restitution(rb), b = fit_vertical_restitution(rb);
-    return std::vector<double>{a.value[0], a.value[1], b.value[0], b.value[1]};
+  // Eqs. 8-9 over every rebound, less the bonds' energy on the wet beds (ReboundLaw::bond_energy).
+  out.omega0 = paper_cohesion.omega0;
+  const WetRebound rebound_fit = fit_wet_rebound(rebounds, out.omega0);
+  const Result& r8 = rebound_fit.e;
+  const Result& r9 = rebound_fit.e_z;
+  const bool bonded = r8.value.size() > 2;
+  const auto rebound_sd = bootstrap_spread(all, bootstrap, seed, [&](const Impacts& s) {
+    const WetRebound w = fit_wet_rebound(rebounds_of(s), out.omega0);
+    return std::vector<double>{w.e.value[0], w.e.value[1], w.e_z.value[0], w.e_z.value[1],
+                               w.e.value.size() > 2 ? w.e.value[2] : 0.0};
   }, &out.bootstrap_samples);
   out.A = estimate_of(r8, 0, rebound_sd, 0);
   out.B = estimate_of(r8, 1, rebound_sd, 1);
   out.A_z = estimate_of(r9, 0, rebound_sd, 2);
   out.B_z = estimate_of(r9, 1, rebound_sd, 3);
+  out.bond_energy = bonded ? estimate_of(r8, 2, rebound_sd, 4) : Estimate{0.0, 0.0, 0.0};
 
   // One line per bed at the smallest angle (10 deg in the paper's campaigns).
   out.theta_ref = HUGE_VAL;
@@ -423,20 +430,35 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
     return std::vector<double>(r.value.data(), r.value.data() + r.value.size());
   });
   // The covariance a model's mean band propagates: the rebound's, then the combined law's.
-  out.coordinates = {"rebound.A", "rebound.B", "rebound.A_z", "rebound.B_z"};
+  out.coordinates = {"rebound.A", "rebound.B"};
+  if (bonded) out.coordinates.push_back("rebound.bond_energy");
+  out.coordinates.insert(out.coordinates.end(), {"rebound.A_z", "rebound.B_z"});
+  const Eigen::Index k8 = r8.covariance.rows(), kr = k8 + 2;
   for (const auto& parameter : layout.parameters) out.coordinates.push_back(coordinate_of(parameter.name, layout.single_break_is_n0s));
   const auto n = static_cast<Eigen::Index>(out.coordinates.size());
   out.covariance = Eigen::MatrixXd::Zero(n, n);
-  out.covariance.block(0, 0, 2, 2) = r8.covariance;
-  out.covariance.block(2, 2, 2, 2) = r9.covariance;
-  out.covariance.block(4, 4, n - 4, n - 4) = sandwich_covariance(layout, all, rebound, combined.value);
+  out.covariance.block(0, 0, k8, k8) = r8.covariance;
+  out.covariance.block(k8, k8, 2, 2) = r9.covariance;
+  out.covariance.block(kr, kr, n - kr, n - kr) = sandwich_covariance(layout, all, rebound, combined.value);
   std::set<std::uint64_t> packings;
   for (const auto& r : records) packings.insert(r.packing);
   out.packings = packings.size();
   out.spread = packing_spread(records);
+  {
+    const CombinedLaw fitted = law_of(layout, combined.value);
+    const splash::ReboundLaw bonded = rebound_fit.law();
+    splash::CohesionLaw reference;
+    reference.omega0 = out.omega0;
+    out.misfit = law_misfit(records, out.spread, [&](double co, double omega, double theta_deg, double fr) {
+      const double theta = splash::radians(theta_deg), x = splash::bond_covariate(reference, co, omega);
+      const double e8 = splash::restitution_mean(bonded, theta);
+      return std::array<double, 3>{combined_mean(fitted, splash::cohesion_factors(fitted.cohesion, co, omega), e8, fr),
+                                   splash::restitution_on_bed(bonded, theta, fr, x),
+                                   splash::vertical_restitution_on_bed(bonded, theta, fr, x)};
+    });
+  }
   out.co_fitted = co_series != nullptr;
   out.omega_fitted = omega_series != nullptr;
-  out.omega0 = paper_cohesion.omega0;
   // Every parameter from the final law; errors for the fitted ones (the logarithms' by the delta method).
   const CombinedLaw law = law_of(layout, combined.value);
   out.fr_c0 = {law.ejecta.fr_c0, 0.0, 0.0};

@@ -52,6 +52,9 @@ struct CohesiveFit {
   std::vector<BedLine> lines;
   std::vector<SeriesFit> series;
   Estimate A, B, A_z, B_z;  ///< Eqs. 8-9 over every rebound
+  /// The rebound's bond energy (splash::ReboundLaw::bond_energy), fitted with A and B; 0 where the
+  /// rebounds do not fall with cohesion. The ejecta law keeps Eq. 8's e (N0 = alpha (1 - e^2)).
+  Estimate bond_energy;
   /// Eqs. 22-24 (with N0^(0) = alpha (1 - e^2), Eq. 11) over every impact; Omega0 fixed.
   Estimate fr_c0, alpha, co_c0, beta_frc, beta_n0, delta_frc, delta_n0;
   Estimate co_c0_n0;  ///< N0's own break (CohesionLaw::co_c0_n0); 0 where the law has one break
@@ -77,6 +80,7 @@ struct CohesiveFit {
   Eigen::MatrixXd covariance;
   std::size_t packings = 1;  ///< of the impacts
   PackingSpread spread;      ///< over them, the bed band's part beyond the mean band
+  PackingSpread misfit;      ///< the law's misfit to the points pooled over packings (law_misfit), in the mean band
 };
 
 /// Fits the Section IV laws, the combined one in the form `law`. `bootstrap` refits resample the impacts

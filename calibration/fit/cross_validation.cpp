@@ -71,8 +71,9 @@ void predict(const std::string& fold, const std::map<PointKey, PointSums>& point
     p.fold = fold;
     std::tie(p.packing, p.co, p.omega, p.theta_deg, p.fr) = key;
     const double theta = splash::radians(p.theta_deg);
-    const splash::EjectaMean ej = law.bed(p.co, p.omega).ejecta(p.fr, theta);
-    const splash::ReboundMean rb = law.rebound(theta);
+    const splash::Bed bed = law.bed(p.co, p.omega);
+    const splash::EjectaMean ej = bed.ejecta(p.fr, theta);
+    const splash::ReboundMean rb = bed.rebound(p.fr, theta);
     p.regime = p.fr < ej.fr_c ? Regime::below : p.fr < 1.5 * ej.fr_c ? Regime::near : Regime::far;
     p.impacts = sums.n_ej.n;
     p.rebounds = sums.e.n;

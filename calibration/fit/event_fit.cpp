@@ -125,14 +125,32 @@ void fit_rebound_probability(const std::vector<results::ImpactRecord>& records, 
   out.rebound_logit_se = errors(information.inverse().diagonal().cwiseSqrt(), regressors);
 }
 
-/// Eq. 8's e at an impact, clipped to [1e-6, 1] as the runtime clips it.
-double clipped_restitution(const splash::ReboundLaw& law, double theta_deg) {
-  return std::fmin(1.0, std::fmax(1e-6, splash::restitution_mean(law, splash::radians(theta_deg))));
+/// The mean rebound the families are centred on: the bed's e at an impact (Eq. 8 less the bonds'
+/// energy, of reference liquid content omega0), clipped to [1e-6, 1] as the runtime clips it.
+struct ReboundCentre {
+  splash::ReboundLaw law;
+  double omega0;
+  double operator()(const results::ImpactRecord& r) const {
+    const double e = splash::restitution_on_bed(law, splash::radians(r.theta_deg), r.fr, bond_covariate_of(r, omega0));
+    return std::fmin(1.0, std::fmax(1e-6, e));
+  }
+};
+
+/// The rebounds a spread is fitted to: those the mean law lets rebound (a bed's e of at least 0.05).
+/// Where the bonds' energy exceeds the impactor's the law captures it, and the few grains the DEM sees
+/// crawl out of their bonds there are no sample of a spread about e = 0.
+std::vector<const results::ImpactRecord*> rebounds_the_law_allows(const std::vector<const results::ImpactRecord*>& rebounds,
+                                                                  const ReboundCentre& centre) {
+  std::vector<const results::ImpactRecord*> out;
+  for (const auto* r : rebounds) {
+    if (centre(*r) >= 0.05) out.push_back(r);
+  }
+  return out;
 }
 
-void fit_restitution_spread(const std::vector<const results::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
+void fit_restitution_spread(const std::vector<const results::ImpactRecord*>& rebounds, const ReboundCentre& centre,
                             EventFit& out) {
-  auto mean_e = [&](const results::ImpactRecord* r) { return clipped_restitution(law, r->theta_deg); };
+  auto mean_e = [&](const results::ImpactRecord* r) { return centre(*r); };
   const LikelihoodFit f = maximise_likelihood(
       [&](const Eigen::VectorXd& p) {
         const double cv = std::exp(p[0]);
@@ -191,7 +209,7 @@ CorrelatedAngle fit_correlated_angle(const Eigen::MatrixXd& x, const Eigen::Vect
 }
 
 /// The rebound angle given e's standardised parent normal, (e - mean) / (e_cv mean).
-void fit_rebound_angle(const std::vector<const results::ImpactRecord*>& rebounds, const splash::ReboundLaw& law,
+void fit_rebound_angle(const std::vector<const results::ImpactRecord*>& rebounds, const ReboundCentre& centre,
                        const Regressors& regressors, EventFit& out) {
   const Eigen::Index n = static_cast<Eigen::Index>(rebounds.size());
   Eigen::MatrixXd x(n, regressors.size());
@@ -199,7 +217,7 @@ void fit_rebound_angle(const std::vector<const results::ImpactRecord*>& rebounds
   for (Eigen::Index i = 0; i < n; ++i) {
     const results::ImpactRecord& r = *rebounds[static_cast<std::size_t>(i)];
     x.row(i) = regressors(r);
-    const double mean = clipped_restitution(law, r.theta_deg);
+    const double mean = centre(r);
     z[i] = (r.outcome.e - mean) / (out.laws.e_cv * mean);
     angle[i] = r.outcome.rebound_angle_deg;
   }
@@ -492,7 +510,8 @@ results::ImpactRecord record_of_event(const splash::SplashEvent& event, double f
   return r;
 }
 
-EventFit fit_events(const std::vector<results::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise) {
+EventFit fit_events(const std::vector<results::ImpactRecord>& records, const splash::ReboundLaw& rebound, double omega0,
+                    double rise) {
   if (!(rise >= 0.0 && std::isfinite(rise))) throw FitError("the rise cut must be finite and >= 0 (grain diameters)");
   EventFit out;
   const double min_vz = std::sqrt(2.0 * rise);
@@ -512,8 +531,10 @@ EventFit fit_events(const std::vector<results::ImpactRecord>& records, const spl
                    " and " + std::to_string(out.ejecta) + ")");
   }
   fit_rebound_probability(records, regressors, out);
-  fit_restitution_spread(rebounds, rebound, out);
-  fit_rebound_angle(rebounds, rebound, regressors, out);
+  const ReboundCentre centre{rebound, omega0};
+  const std::vector<const results::ImpactRecord*> allowed = rebounds_the_law_allows(rebounds, centre);
+  fit_restitution_spread(allowed, centre, out);
+  fit_rebound_angle(allowed, centre, regressors, out);
   fit_count_family(records, out);
   compare_families_per_point(records, out);
   // The cut applies only where the DEM's recorded velocities obey it (see the header); then the fit

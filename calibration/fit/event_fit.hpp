@@ -77,7 +77,8 @@ results::ImpactRecord record_of_event(const splash::SplashEvent& event, double f
 /// Fits the families to `records` with `rebound` the model's Eq. 8-9 law and the rise cut `rise`
 /// (grain diameters: the campaigns' count, which the ejecta take where their records obey it; 0: none). Impacts are grouped into points by (Co, Omega, theta, Fr). Throws FitError with too few
 /// rebounds or ejecta (30 each) or a negative rise.
-EventFit fit_events(const std::vector<results::ImpactRecord>& records, const splash::ReboundLaw& rebound, double rise);
+EventFit fit_events(const std::vector<results::ImpactRecord>& records, const splash::ReboundLaw& rebound, double omega0,
+                    double rise);
 
 }  // namespace fit
 

@@ -128,6 +128,10 @@ void add_cohesion(ModelContents& m, Contents& c, const CohesiveFit& f) {
   law.co_c0 = rounded(f.co_c0.value);
   law.co_c0_n0 = f.co_c0_n0.value > 0.0 ? rounded(f.co_c0_n0.value) : 0.0;
   law.omega0 = rounded(f.omega0);
+  if (f.bond_energy.value > 0.0) {
+    m.rebound.bond_energy = rounded(f.bond_energy.value);
+    c.error("rebound.bond_energy", f.bond_energy.uncertainty());
+  }
   law.beta_frc = rounded(f.beta_frc.value);
   law.beta_n0 = rounded(f.beta_n0.value);
   law.delta_frc = rounded(f.delta_frc.value);
@@ -151,6 +155,10 @@ void add_cohesion(ModelContents& m, Contents& c, const CohesiveFit& f) {
   band.n_ej_spread_poisson = rounded(f.spread.n_ej_poisson);
   band.e_spread = rounded(f.spread.e);
   band.e_z_spread = rounded(f.spread.ez);
+  band.n_ej_misfit_relative = rounded(f.misfit.n_ej_relative);
+  band.n_ej_misfit_poisson = rounded(f.misfit.n_ej_poisson);
+  band.e_misfit = rounded(f.misfit.e);
+  band.e_z_misfit = rounded(f.misfit.ez);
   m.band = std::move(band);
   std::vector<std::string> paper;
   if (!f.co_fitted) paper.insert(paper.end(), {"Co_c0", "beta_Frc", "beta_N0"});

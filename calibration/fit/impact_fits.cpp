@@ -49,6 +49,50 @@ Result fit_vertical_restitution(const Impacts& rebounds) {
   });
 }
 
+double bond_covariate_of(const results::ImpactRecord& r, double omega0) {
+  splash::CohesionLaw reference;
+  reference.omega0 = omega0;
+  return splash::bond_covariate(reference, r.co, r.omega);
+}
+
+splash::ReboundLaw WetRebound::law() const {
+  return {e.value[0], e.value[1], e_z.value[0], e_z.value[1], e.value.size() > 2 ? e.value[2] : 0.0};
+}
+
+WetRebound fit_wet_rebound(const Impacts& rebounds, double omega0) {
+  std::vector<double> x(rebounds.size());
+  for (std::size_t i = 0; i < rebounds.size(); ++i) x[i] = bond_covariate_of(*rebounds[i], omega0);
+  WetRebound out;
+  out.e = fit_restitution(rebounds);
+  try {
+    // c is clamped at 0 inside (the law takes no negative bond energy): a fit that ends there is
+    // Eq. 8's, and so is one whose Jacobian vanishes on the way.
+    const Result bonded = least_squares({{"A", out.e.value[0]}, {"B", out.e.value[1]}, {"bond_energy", 0.1}}, rebounds.size(),
+                                        [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
+                                          const splash::ReboundLaw law{p[0], p[1], 0.0, 0.0, std::max(0.0, p[2])};
+                                          for (std::size_t i = 0; i < rebounds.size(); ++i) {
+                                            const auto* r = rebounds[i];
+                                            res[static_cast<Eigen::Index>(i)] =
+                                                r->outcome.e - splash::restitution_on_bed(law, splash::radians(r->theta_deg), r->fr, x[i]);
+                                          }
+                                        });
+    if (bonded.value[2] > 0.0) out.e = bonded;
+  } catch (const FitError&) {
+  }
+  const splash::ReboundLaw e_law{out.e.value[0], out.e.value[1], 0.0, 0.0, out.e.value.size() > 2 ? out.e.value[2] : 0.0};
+  out.e_z = least_squares({{"A_z", 0.3}, {"B_z", 0.15}}, rebounds.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
+    splash::ReboundLaw law = e_law;
+    law.A_z = p[0];
+    law.B_z = p[1];
+    for (std::size_t i = 0; i < rebounds.size(); ++i) {
+      const auto* r = rebounds[i];
+      res[static_cast<Eigen::Index>(i)] =
+          r->outcome.e_z - splash::vertical_restitution_on_bed(law, splash::radians(r->theta_deg), r->fr, x[i]);
+    }
+  });
+  return out;
+}
+
 Hinge fit_hinge(const Impacts& impacts) {
   Hinge h;
   for (const auto* r : impacts) {

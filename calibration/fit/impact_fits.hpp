@@ -6,6 +6,8 @@
 #include "results/records.hpp"
 #include "least_squares.hpp"
 
+#include <splash/laws.hpp>
+
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -24,6 +26,20 @@ Impacts rebounds_of(const Impacts& impacts);
 Result fit_restitution(const Impacts& rebounds);
 /// Eq. 9, e_z = A_z / sin(theta) - B_z, over rebounds: parameters A_z, B_z.
 Result fit_vertical_restitution(const Impacts& rebounds);
+
+/// The bond covariate X = Co (Omega / Omega0)^(1/3) of an impact's bed (splash::bond_covariate).
+double bond_covariate_of(const results::ImpactRecord& r, double omega0);
+
+/// The rebound on wet beds (splash::ReboundLaw::bond_energy) as the runtime evaluates it, over
+/// rebounds: e^2 = (A - B sin(theta))^2 - c X / Fr^2 with parameters A, B, bond_energy; then Eq. 9
+/// scaled like e (parameters A_z, B_z) with that rebound. Where the rebounds give c < 0 (cohesion
+/// does not lower e), c is held at 0: Eqs. 8-9 alone, two parameters each.
+struct WetRebound {
+  Result e;    ///< A, B and, where it is > 0, bond_energy
+  Result e_z;  ///< A_z, B_z
+  splash::ReboundLaw law() const;
+};
+WetRebound fit_wet_rebound(const Impacts& rebounds, double omega0);
 
 /// Eq. 10 as a hinge, N_ej = N0(theta) max(0, Fr - Fr_c): the threshold free and shared by every angle,
 /// one slope per angle. Parameters: Fr_c, then one N0 per entry of `angles` (sorted).

@@ -40,6 +40,21 @@ std::pair<double, double> fit_variance(const std::vector<std::pair<double, doubl
   return rb <= rc ? std::pair{std::max(b, 0.0), 0.0} : std::pair{0.0, std::max(c, 0.0)};
 }
 
+/// The spread's forms from the method of moments' excess variances: N_ej's (mean, excess) pairs fitted
+/// as b m + c m^2, and e's and e_z's summed excesses over `e_points` points as standard deviations.
+void set_forms(PackingSpread& out, const std::vector<std::pair<double, double>>& n_ej, double e_excess, double ez_excess,
+               std::size_t e_points) {
+  if (!n_ej.empty()) {
+    const auto [poisson, relative_squared] = fit_variance(n_ej);
+    out.n_ej_poisson = poisson;
+    out.n_ej_relative = std::sqrt(relative_squared);
+  }
+  if (e_points > 0) {
+    out.e = std::sqrt(std::max(0.0, e_excess / static_cast<double>(e_points)));
+    out.ez = std::sqrt(std::max(0.0, ez_excess / static_cast<double>(e_points)));
+  }
+}
+
 }  // namespace
 
 PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records) {
@@ -79,15 +94,35 @@ PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records) 
       ++e_points;
     }
   }
-  if (!n_ej.empty()) {
-    const auto [poisson, relative_squared] = fit_variance(n_ej);
-    out.n_ej_poisson = poisson;
-    out.n_ej_relative = std::sqrt(relative_squared);
+  set_forms(out, n_ej, e_between, ez_between, e_points);
+  return out;
+}
+
+PackingSpread law_misfit(const std::vector<results::ImpactRecord>& records, const PackingSpread& spread, const PointLaw& law) {
+  std::vector<const results::ImpactRecord*> all;
+  for (const auto& r : records) all.push_back(&r);
+  std::vector<std::pair<double, double>> n_ej;
+  double e_excess = 0.0, ez_excess = 0.0;
+  std::size_t e_points = 0;
+  PackingSpread out;
+  for (const auto& [key, sums] : points_of(all, true)) {
+    const auto [co, omega, theta_deg, fr] = std::tuple{std::get<1>(key), std::get<2>(key), std::get<3>(key), std::get<4>(key)};
+    const std::array<double, 3> predicted = law(co, omega, theta_deg, fr);
+    const double k = static_cast<double>(sums.packings.size());
+    // A point without two impacts' scatter (every impact ejected the same) has its Poisson variance.
+    const double se = sums.n_ej.se(), impacts = static_cast<double>(sums.n_ej.n);
+    const double own = std::isfinite(se) && se > 0.0 ? se * se : predicted[0] / impacts;
+    const double r = sums.n_ej.mean() - predicted[0];
+    n_ej.push_back({predicted[0], r * r - own - spread.n_ej_variance(predicted[0]) / k});
+    ++out.points;
+    if (sums.e.n >= 2) {
+      const double re = sums.e.mean() - predicted[1], rz = sums.ez.mean() - predicted[2];
+      e_excess += re * re - sums.e.se() * sums.e.se() - spread.e * spread.e / k;
+      ez_excess += rz * rz - sums.ez.se() * sums.ez.se() - spread.ez * spread.ez / k;
+      ++e_points;
+    }
   }
-  if (e_points > 0) {
-    out.e = std::sqrt(std::max(0.0, e_between / static_cast<double>(e_points)));
-    out.ez = std::sqrt(std::max(0.0, ez_between / static_cast<double>(e_points)));
-  }
+  set_forms(out, n_ej, e_excess, ez_excess, e_points);
   return out;
 }
 

@@ -7,6 +7,8 @@
 
 #include "results/records.hpp"
 
+#include <array>
+#include <functional>
 #include <vector>
 
 namespace fit {
@@ -23,6 +25,17 @@ struct PackingSpread {
 
 /// The spread over the records' packings (zero for one packing).
 PackingSpread packing_spread(const std::vector<results::ImpactRecord>& records);
+
+/// The fitted law's means (N_ej, e, e_z) at a point (Co, Omega, theta in degrees, Fr).
+using PointLaw = std::function<std::array<double, 3>(double co, double omega, double theta_deg, double fr)>;
+
+/// How far the mean over packings at a point strays from the fitted law, beyond what the point's own
+/// errors give (its standard error, and the packings' spread over the root of the packings behind it):
+/// the law's misfit, in the spread's forms (variance b N_ej + (a N_ej)^2; sds for e, e_z), by the method
+/// of moments over the records' points pooled over packings. The mean band adds it to the parameters'
+/// covariance (docs/theory.md, "Two bands"): the covariance assumes the law's form is right, and a bed
+/// it was not fitted on shows where the form is not.
+PackingSpread law_misfit(const std::vector<results::ImpactRecord>& records, const PackingSpread& spread, const PointLaw& law);
 
 }  // namespace fit
 

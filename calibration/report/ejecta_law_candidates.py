@@ -28,7 +28,8 @@ from collections import defaultdict
 import numpy as np
 from scipy.optimize import least_squares
 
-from results_io import load_impacts  # beside this script
+from law_ranking import print_ranking, shared_by_packings  # beside this script
+from results_io import load_impacts
 
 OMEGA0 = 0.01
 # name -> (onset, cohesion form, gamma): onset "hinge" or "smooth"; cohesion "one break", "two breaks",
@@ -153,19 +154,9 @@ def fit(candidate, pts, rebound):
 
 
 def packing_spread(impacts):
-    """Relative sd of one packing's point mean about the mean over packings, beyond its standard error
-    (method of moments over the points two packings or more share), as `fit --validate` estimates it."""
-    per = Points(impacts, pooled=False)
-    shared = defaultdict(list)
-    for i, k in enumerate(per.keys):
-        shared[k[1:]].append(i)
-    between, scale = 0.0, 0.0
-    for members in shared.values():
-        if len(members) < 2:
-            continue
-        means = per.mean[members]
-        between += means.var(ddof=1) - np.mean(per.se[members] ** 2)
-        scale += means.mean() ** 2
+    """Relative sd of one packing's point mean about the mean over packings, beyond its standard error."""
+    shared = shared_by_packings(Points(impacts, pooled=False))
+    between, scale = sum(v for v, _ in shared), sum(m * m for _, m in shared)
     return math.sqrt(max(0.0, between / scale)) if scale > 0 else 0.0
 
 
@@ -188,30 +179,14 @@ def cross_validate(candidate, impacts, left_out, pooled):
     return np.abs(np.concatenate(zs))
 
 
-def skill(z):
-    return f"{np.mean(z <= 1) * 100:.0f} % / {np.mean(z <= 2) * 100:.0f} % | {z.max():.1f}"
-
-
 def main():
     impacts = [r for folder in sys.argv[1:] for r in load_impacts(folder)]
     pooled = Points(impacts, pooled=True)
     rebound = rebound_law(impacts)
-    impact_count = len(impacts)
-    rows, aic = [], {}
-    for name, candidate in CANDIDATES.items():
-        p, squares = fit(candidate, pooled, rebound)
-        aic[name] = impact_count * math.log(squares / impact_count) + 2 * len(p)
-        bed_out = cross_validate(candidate, impacts, lambda r: (r["co"], r["omega"]), pooled=True)
-        packing_out = cross_validate(candidate, impacts, lambda r: r["packing"], pooled=False)
-        shown = ", ".join(f"{k.replace('ln ', '')} {math.exp(v) if k.startswith('ln ') else v:.3g}" for k, v in p.items())
-        rows.append((name, len(p), bed_out, packing_out, shown))
-    reference = aic[next(iter(CANDIDATES))]
-    print(f"{impact_count} impacts, {len({(r['co'], r['omega']) for r in impacts})} beds, "
+    print(f"{len(impacts)} impacts, {len({(r['co'], r['omega']) for r in impacts})} beds, "
           f"{len({r['packing'] for r in impacts})} packings; left-out points with Fr >= 20.\n")
-    print("| law | parameters | AIC - paper's | bed out: within 1 / 2 | worst | packing out: within 1 / 2 | worst | fitted to every impact |")
-    print("|---|---|---|---|---|---|---|---|")
-    for name, k, bed_out, packing_out, shown in rows:
-        print(f"| {name} | {k} | {aic[name] - reference:+.0f} | {skill(bed_out)} | {skill(packing_out)} | {shown} |")
+    print_ranking(CANDIDATES, impacts, lambda c: fit(c, pooled, rebound),
+                  lambda c, fold_of, pooled_points: cross_validate(c, impacts, fold_of, pooled_points), len(impacts), "impact")
 
 
 if __name__ == "__main__":

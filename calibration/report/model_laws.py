@@ -32,10 +32,10 @@ class Law:
         """N_ej at Froude numbers fr (a number or an array)."""
         return self.model.ejecta(np.asarray(fr, dtype=float), math.radians(theta), co, omega)
 
-    def rebound(self, theta):
-        """Eqs. 8-9: (e, e_z) at theta."""
-        e, e_z = self.model.rebound(math.radians(theta))
-        return e, e_z
+    def rebound(self, theta, fr=60.0, co=0.0, omega=0.0):
+        """Eqs. 8-9 on the bed (less the bonds' energy, for a model with one): (e, e_z) at theta and
+        Froude numbers fr (a number or an array)."""
+        return self.model.bed(co, omega).rebound(np.asarray(fr, dtype=float), math.radians(theta))
 
 
 PAPER_LAW = Law("ralaiarisoa2022")

@@ -171,8 +171,11 @@ def rebound_figure(impacts, folders, law, fixed_omega, path):
     fig, axes = plt.subplots(1, 2, figsize=(9, 4))
     packings = sorted({p for p, _, _ in by})
     angles = sorted({t for _, t, _ in by})
+    cos = np.logspace(math.log10(min(c for _, _, c in by)), math.log10(max(c for _, _, c in by)), 60)
     for i, theta in enumerate(angles):
-        for ax, key, fitted in zip(axes, ("e", "e_z"), law.rebound(theta)):
+        # The fitted rebound on each bed of the series (Eqs. 8-9 less the bonds' energy, at Fr = 60).
+        fitted_curves = np.array([law.rebound(theta, 60.0, c, fixed_omega) for c in cos]).T
+        for ax, key, fitted in zip(axes, ("e", "e_z"), fitted_curves):
             for k, packing in enumerate(packings):
                 pts = sorted(c for p, t, c in by if t == theta and p == packing)
                 m, err = zip(*(mean_se([r[key] for r in by[(packing, theta, c)]]) for c in pts))
@@ -181,7 +184,7 @@ def rebound_figure(impacts, folders, law, fixed_omega, path):
                             mfc=None if first else "none", lw=1.2 if first else 0.7, capsize=2, color=f"C{i}",
                             label=f"{theta:g} deg" + (f", packing {packing}" if len(packings) > 1 else "")
                             if first or i == 0 else None)
-            ax.axhline(fitted, color=f"C{i}", ls="--", lw=0.8)
+            ax.plot(cos, fitted, color=f"C{i}", ls="--", lw=0.8)
         for ax, paper in zip(axes, PAPER_LAW.rebound(theta)):
             ax.axhline(paper, color=f"C{i}", ls="-.", lw=0.8)
     for ax, name in zip(axes, ("e", "e_z")):
@@ -189,8 +192,8 @@ def rebound_figure(impacts, folders, law, fixed_omega, path):
         ax.set_xlabel("Co")
         ax.set_ylabel(f"mean {name}")
     axes[0].legend(fontsize=7)
-    fig.suptitle(f"Rebound at Fr = 60, Omega = {100 * fixed_omega:g} % (dashed: Eqs. 8-9 fitted on every rebound; dash-dot: "
-                 "the paper's" + ("; open markers: other packings)" if len(packings) > 1 else ")"), fontsize=9)
+    fig.suptitle(f"Rebound at Fr = 60, $\\Omega$ = {100 * fixed_omega:g} %\ndashed: this fit, Eqs. 8-9 less the bonds' energy; "
+                 "dash-dot: the paper's" + ("; open markers: other packings" if len(packings) > 1 else ""), fontsize=9)
     save_with_caption(fig, path, [r for rows in by.values() for r in rows], folders)
     return True
 

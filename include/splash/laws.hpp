@@ -18,11 +18,18 @@ namespace splash {
 
 /// Mean rebound of the incident grain, Eqs. 8-9: e = A - B sin(theta), e_z = A_z / sin(theta) - B_z.
 /// A normal impact has e = e_z, which requires A - B = A_z - B_z.
+///
+/// On a wet bed a rebounding grain pays the energy of the bridges it breaks (docs/theory.md, "Rebound
+/// on a wet bed"): with bond_energy = c > 0, e^2 = (A - B sin(theta))^2 - c X / Fr^2, floored at 0,
+/// where X = Co (Omega / Omega0)^(1/3) is the bond covariate (bond_covariate: the Co and Omega
+/// dependence of the bond energy of Eq. 31), and e_z scales with e (the rebound's direction kept).
+/// The paper's law has c = 0: Eqs. 8-9 on every bed.
 struct ReboundLaw {
   double A = 0.87;
   double B = 0.72;
   double A_z = 0.30;
   double B_z = 0.15;
+  double bond_energy = 0.0;  ///< c >= 0, dimensionless (an energy in units of m g d / 2 per unit X)
 };
 
 /// Ejecta of a cohesionless bed, Eqs. 10-11: N_ej = N0(theta) (Fr - Fr_c0) above the threshold, zero below,
@@ -99,6 +106,21 @@ SPLASH_API double restitution_mean(const ReboundLaw& law, double theta);
 
 /// Eq. 9, mean vertical restitution coefficient v_out,z / |v_in,z|. theta in radians, [1e-6, pi/2].
 SPLASH_API double vertical_restitution_mean(const ReboundLaw& law, double theta);
+
+/// The bond covariate of a wet bed's rebound, X = Co (Omega / Omega0)^(1/3), with the reference liquid
+/// content Omega0 of `law`; 0 where Co or Omega is 0 (no bridges). Throws Error for Co < 0, Omega outside
+/// [0, 1) or non-finite values.
+SPLASH_API double bond_covariate(const CohesionLaw& law, double co, double omega);
+
+/// The mean restitution coefficient on a bed of bond covariate x >= 0 (ReboundLaw): Eq. 8 with the
+/// bond energy taken from the rebound, sqrt(max(0, e^2 - c x / Fr^2)); Eq. 8 itself where c x = 0.
+/// theta in radians, [1e-6, pi/2]; Fr in [0, 1e4] (at Fr = 0 with c x > 0: 0). Throws Error naming
+/// the argument otherwise.
+SPLASH_API double restitution_on_bed(const ReboundLaw& law, double theta, double fr, double x);
+
+/// The mean vertical restitution coefficient on such a bed: Eq. 9 scaled by restitution_on_bed / Eq. 8
+/// (Eq. 9 itself where c x = 0 or Eq. 8 is not positive). Same arguments and errors.
+SPLASH_API double vertical_restitution_on_bed(const ReboundLaw& law, double theta, double fr, double x);
 
 /// Eq. 11, N0 = alpha (1 - e^2) for a mean restitution e in [0, 1].
 SPLASH_API double ejecta_slope_cohesionless(const EjectaLaw& law, double e);

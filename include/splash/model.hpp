@@ -142,7 +142,8 @@ class SPLASH_API Model {
   /// Throws Error for a model that states no bands (has_uncertainty_bands()).
   UncertaintyBands uncertainty_bands(double fr, double theta, double co, double omega) const;
 
-  /// Rebound means at angle theta (radians, [1e-6, pi/2]).
+  /// Rebound means at angle theta (radians, [1e-6, pi/2]) of Eqs. 8-9, on a bed without bridges: a dry
+  /// bed, or any bed of a model without a bond energy (ReboundLaw). On a wet bed, Bed::rebound.
   ReboundMean rebound(double theta) const;
   /// Rebound means over n angles; outputs may be null to skip them.
   void rebound(std::size_t n, const double* theta, double* e, double* e_z) const;
@@ -175,6 +176,17 @@ class SPLASH_API Bed {
   /// (EjectaLaw::threshold_angle_exponent) multiplies it by (1 - e^2)^-gamma (EjectaMean::fr_c).
   double fr_c() const noexcept { return fr_c_; }
   Regime regime() const noexcept { return factors_.cohesive ? Regime::cohesive : Regime::cohesionless; }
+
+  /// Rebound means of one impact on this bed (Fr in [0, 1e4], theta in [1e-6, pi/2] rad): Eqs. 8-9 less
+  /// the energy of the bridges broken (ReboundLaw::bond_energy); Model::rebound's on a dry bed or for a
+  /// model without a bond energy. Inputs are checked as by ejecta().
+  ReboundMean rebound(double fr, double theta) const;
+  /// Rebound means over n impacts on this bed; outputs may be null to skip them. Every element is
+  /// validated; on a bad one this throws Error naming its index.
+  void rebound(std::size_t n, const double* fr, const double* theta, double* e, double* e_z) const;
+  /// The bed's bond covariate X = Co (Omega / Omega0)^(1/3) (bond_covariate), 0 for a dry bed or a
+  /// model without a cohesion law.
+  double bond_covariate() const noexcept { return bond_; }
 
   /// Ejecta mean of one impact on this bed.
   EjectaMean ejecta(double fr, double theta) const;
@@ -221,6 +233,7 @@ class SPLASH_API Bed {
   CohesionFactors factors_;
   double fr_c_;
   double chi_;  ///< cohesion_covariate(co, omega), for the distributions
+  double bond_;  ///< bond_covariate(co, omega), for the rebound
 };
 
 }  // namespace splash

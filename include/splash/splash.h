@@ -102,7 +102,8 @@ SPLASH_C_API int32_t splash_model_free(splash_model* model);
 /* The model's name, as for splash_last_error. */
 SPLASH_C_API int32_t splash_model_name(const splash_model* model, char* buf, int32_t size, int32_t* length);
 
-/* Rebound means (Eqs. 8-9) at one angle, or over n angles (e or e_z may be null to skip). */
+/* Rebound means (Eqs. 8-9) at one angle, or over n angles (e or e_z may be null to skip), on a bed
+ * without bridges: a dry bed, or a model without a bond energy. On a wet bed: splash_bed_rebound_mean. */
 SPLASH_C_API int32_t splash_rebound_mean(const splash_model* model, double theta, double* e, double* e_z);
 SPLASH_C_API int32_t splash_rebound_mean_n(const splash_model* model, int64_t n, const double* theta, double* e,
                                            double* e_z);
@@ -124,6 +125,12 @@ SPLASH_C_API int32_t splash_bed_ejecta_mean(const splash_bed* bed, double fr, do
 /* N_ej over n impacts on the bed: the hot loop of a host code. */
 SPLASH_C_API int32_t splash_bed_ejecta_mean_n(const splash_bed* bed, int64_t n, const double* fr,
                                               const double* theta, double* n_ej);
+/* Rebound means of one impact on the bed, or of n impacts (e or e_z may be null to skip): Eqs. 8-9
+ * less the energy of the bridges broken, e^2 = e8^2 - c Co (Omega/Omega0)^(1/3) / Fr^2 (docs/theory.md,
+ * "Rebound on a wet bed"); splash_rebound_mean's for a dry bed or a model without a bond energy. */
+SPLASH_C_API int32_t splash_bed_rebound_mean(const splash_bed* bed, double fr, double theta, double* e, double* e_z);
+SPLASH_C_API int32_t splash_bed_rebound_mean_n(const splash_bed* bed, int64_t n, const double* fr,
+                                               const double* theta, double* e, double* e_z);
 
 /* The means and their two uncertainty bands at one impact, standard deviations (splash::UncertaintyBands;
  * docs/theory.md, "Two bands"): the mean band, for the mean over bed realisations, and the bed band,

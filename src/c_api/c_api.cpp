@@ -200,6 +200,24 @@ int32_t splash_bed_ejecta_mean_n(const splash_bed* bed, int64_t n, const double*
   });
 }
 
+int32_t splash_bed_rebound_mean(const splash_bed* bed, double fr, double theta, double* e, double* e_z) {
+  return guarded([&] {
+    const splash::ReboundMean r = require(bed, "bed").bed.rebound(fr, theta);
+    if (e) *e = r.e;
+    if (e_z) *e_z = r.e_z;
+  });
+}
+
+int32_t splash_bed_rebound_mean_n(const splash_bed* bed, int64_t n, const double* fr, const double* theta, double* e,
+                                  double* e_z) {
+  return guarded([&] {
+    const splash_bed& b = require(bed, "bed");
+    require_count(n);
+    if (n == 0) return;
+    b.bed.rebound(static_cast<std::size_t>(n), &require(fr, "fr"), &require(theta, "theta"), e, e_z);
+  });
+}
+
 int32_t splash_froude_number(double speed_m_s, double diameter_m, double gravity_m_s2, double* fr) {
   return guarded([&] { require(fr, "fr") = splash::froude_number(speed_m_s, diameter_m, gravity_m_s2); });
 }

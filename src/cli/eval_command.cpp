@@ -39,12 +39,12 @@ void run_eval(const EvalOptions& o) {
   TableWriter table(columns, model.name());
   for (double theta_deg : thetas) {
     const double theta = radians(theta_deg);
-    const ReboundMean r = model.rebound(theta);  // depends on the angle alone
     for (double co : cos) {
       for (double omega : omegas) {
         const Bed bed = model.bed(co, omega);
         for (double fr : frs) {
           const EjectaMean ej = bed.ejecta(fr, theta);
+          const ReboundMean r = bed.rebound(fr, theta);
           std::vector<Cell> row{fr, theta_deg, co, omega, r.e, r.e_z, ej.n_ej, ej.fr_c, ej.n0, ej.fr_star,
                                 std::string(ej.regime == Regime::cohesive ? "cohesive" : "cohesionless")};
           if (o.uncertainty) {

@@ -53,7 +53,7 @@ AngleRaw clipped_exponential_angle(double mean, double lo, double hi) {
 }  // namespace
 
 // Its families do not depend on the impact angle or the bed's covariate.
-ImpactRaw ComsaltKind::raw(double, double fr, double, double n_mean) const {
+ImpactRaw ComsaltKind::raw(const BedCovariates&, double fr, double, double n_mean) const {
   ImpactRaw r;
   const double p = comsalt_rebound_probability(laws, fr);
   r.probability = p;

@@ -26,13 +26,13 @@ namespace {
 /// (Event.TheRiseCutsRedrawsRarelyRunOut holds every shipped model below 1e-11).
 constexpr int ejectum_draws = 64;
 
-/// One event of an impact with validated fr > 0, theta and mean ejecta count n_mean on a bed of cohesion
-/// covariate chi, into `sink`.
+/// One event of an impact with validated fr > 0, theta and mean ejecta count n_mean on a bed of
+/// covariates `bed`, into `sink`.
 template <typename Sink>
-void draw_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
+void draw_event(const detail::ModelData& model, const detail::BedCovariates& bed, double fr, double theta, double n_mean, Generator& g,
                 Sink& sink) {
   const EventLaws& laws = *model.event_laws();
-  const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
+  const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, bed);
   double energy = fr * fr;  // kinetic energy in units of m g d / 2
   double energy_left = 1.0;  // the fraction of it left in the bed
   if (g.uniform() < c.rebound_probability) {
@@ -112,12 +112,13 @@ void draw_event(const detail::ModelData& model, double chi, double fr, double th
 }  // namespace
 
 template <typename Sink>
-void detail::SplashKind::draw(double chi, double fr, double theta, double n_mean, Generator& g, Sink& sink) const {
-  draw_event(model, chi, fr, theta, n_mean, g, sink);
+void detail::SplashKind::draw(const BedCovariates& bed, double fr, double theta, double n_mean, Generator& g,
+                              Sink& sink) const {
+  draw_event(model, bed, fr, theta, n_mean, g, sink);
 }
 
 template <typename Sink>
-void detail::ComsaltKind::draw(double, double fr, double, double n_mean, Generator& g, Sink& sink) const {
+void detail::ComsaltKind::draw(const BedCovariates&, double fr, double, double n_mean, Generator& g, Sink& sink) const {
   draw_comsalt_event(laws, fr, n_mean, g, sink);
 }
 
@@ -125,10 +126,10 @@ namespace {
 
 /// An event of the model's family into `sink`; none for a grain at rest, which has not hit the bed.
 template <typename Sink>
-void draw_any_event(const detail::ModelData& model, double chi, double fr, double theta, double n_mean, Generator& g,
+void draw_any_event(const detail::ModelData& model, const detail::BedCovariates& bed, double fr, double theta, double n_mean, Generator& g,
                     Sink& sink) {
   if (fr == 0.0) return;
-  detail::visit_family_kind(model, [&](const auto& kind) { kind.draw(chi, fr, theta, n_mean, g, sink); });
+  detail::visit_family_kind(model, [&](const auto& kind) { kind.draw(bed, fr, theta, n_mean, g, sink); });
 }
 
 /// The mean ejecta count of an impact whose families are asked for, after Bed::sample's checks (a
@@ -148,7 +149,7 @@ EventFamilies Bed::families(double fr, double theta) const {
     throw Error("model '" + model_->data.name + "' draws from COMSALT's families: Bed::comsalt_families gives them");
   }
   const EventLaws& laws = *model_->data.event_laws();
-  const detail::ImpactCentres c = detail::impact_centres(model_->data, fr, theta, chi_);
+  const detail::ImpactCentres c = detail::impact_centres(model_->data, fr, theta, {chi_, bond_});
   EventFamilies f;
   f.rebound_probability = c.rebound_probability;
   f.min_ejecta_vz = model_->data.min_ejecta_vz;
@@ -201,7 +202,7 @@ void Bed::sample(double fr, double theta, Generator& g, SplashEvent& event) cons
   event.ejecta.clear();  // keeps its capacity
   event.energy_limited = false;
   detail::EventSink sink{event};
-  draw_any_event(model_->data, chi_, fr, theta, n_mean, g, sink);
+  draw_any_event(model_->data, {chi_, bond_}, fr, theta, n_mean, g, sink);
 }
 
 void Bed::sample(std::size_t n, const double* fr, const double* theta, Generator& g, EventBatch& out) const {
@@ -217,7 +218,7 @@ void Bed::sample(std::size_t n, const double* fr, const double* theta, Generator
   out.energy_limited.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     detail::BatchSink sink{out, i};
-    draw_any_event(model_->data, chi_, fr[i], theta[i], n_mean[i], g, sink);
+    draw_any_event(model_->data, {chi_, bond_}, fr[i], theta[i], n_mean[i], g, sink);
     out.ejecta_begin[i + 1] = static_cast<std::int64_t>(out.ejecta_vx.size());
   }
 }

@@ -4,6 +4,7 @@
 #define SPLASH_SRC_EVENT_LAWS_HPP
 
 #include "elementary.hpp"
+#include "family_kinds.hpp"
 #include "laws/law_kernels.hpp"
 #include "model/model_impl.hpp"
 #include "validate.hpp"
@@ -71,23 +72,23 @@ inline double predict(const LinearPredictor& p, double ln_fr, double sin_theta, 
 }
 
 /// For a model with distributions and an impact with Fr > 0 and theta in (0, pi/2] on a bed of
-/// cohesion covariate chi (cohesion_covariate).
-inline ImpactCentres impact_centres(const ModelData& model, double fr, double theta, double chi) {
+/// covariates `bed`: e is the bed's (Eq. 8 less the bonds' energy, ReboundLaw).
+inline ImpactCentres impact_centres(const ModelData& model, double fr, double theta, const BedCovariates& bed) {
   const EventLaws& laws = *model.event_laws();
   const double ln_fr = std::log(fr);
   const double s = sin_impact_angle(theta);
-  const double e = std::fmin(1.0, std::fmax(0.0, restitution(model.rebound, s)));
+  const double e = std::fmin(1.0, std::fmax(0.0, restitution_bonded(model.rebound, s, fr, bed.bond)));
   ImpactCentres c;
-  c.rebound_probability = 1.0 / (1.0 + std::exp(-predict(laws.rebound_logit, ln_fr, s, chi)));
+  c.rebound_probability = 1.0 / (1.0 + std::exp(-predict(laws.rebound_logit, ln_fr, s, bed.chi)));
   c.e_mean = e;
   c.e_sd = laws.e_cv * e;
   c.e = c.e_sd > 0.0 ? truncated_normal_moments(c.e_mean, c.e_sd, 0.0, 1.0, model.e_floor)
                      : TruncatedMoments{e, e * e, e * e * e, e * e * e * e};
   c.energy_left_mean = c.rebound_probability * (1.0 - c.e.m2) + (1.0 - c.rebound_probability);
-  c.rebound_angle = predict(laws.rebound_angle_deg, ln_fr, s, chi) * radians_per_degree;
+  c.rebound_angle = predict(laws.rebound_angle_deg, ln_fr, s, bed.chi) * radians_per_degree;
   c.rebound_angle_sd = laws.rebound_angle_sd_deg * radians_per_degree;
-  c.ln_speed = predict(laws.ln_speed, ln_fr, s, chi);
-  c.ejection_angle = predict(laws.ejection_angle_deg, ln_fr, s, chi) * radians_per_degree;
+  c.ln_speed = predict(laws.ln_speed, ln_fr, s, bed.chi);
+  c.ejection_angle = predict(laws.ejection_angle_deg, ln_fr, s, bed.chi) * radians_per_degree;
   c.ejection_angle_sd = laws.ejection_angle_sd_deg * radians_per_degree;
   return c;
 }

@@ -18,22 +18,29 @@
 
 namespace splash::detail {
 
+/// What a bed gives the families beyond Fr and theta: the cohesion covariate chi of the regressions
+/// (cohesion_covariate) and the bond covariate of the rebound law (ReboundLaw; 0 on a dry bed).
+struct BedCovariates {
+  double chi = 0.0;
+  double bond = 0.0;
+};
+
 /// This project's families (docs/distributions.md): regressions on ln Fr, sin theta and the bed's
 /// cohesion covariate chi, with the energy bound and the rise cut.
 struct SplashKind {
   const ModelData& model;  ///< its EventLaws and the sampler's constants derived from them
   /// One event of a validated impact (fr > 0, n_mean its mean ejecta count) into `sink`.
   template <typename Sink>
-  void draw(double chi, double fr, double theta, double n_mean, Generator& g, Sink& sink) const;
-  ImpactRaw raw(double chi, double fr, double theta, double n_mean) const;
+  void draw(const BedCovariates& bed, double fr, double theta, double n_mean, Generator& g, Sink& sink) const;
+  ImpactRaw raw(const BedCovariates& bed, double fr, double theta, double n_mean) const;
 };
 
 /// COMSALT's families (Kok and Renno 2009): they depend on Fr and the mean count alone.
 struct ComsaltKind {
   const ComsaltLaws& laws;
   template <typename Sink>
-  void draw(double chi, double fr, double theta, double n_mean, Generator& g, Sink& sink) const;
-  ImpactRaw raw(double chi, double fr, double theta, double n_mean) const;
+  void draw(const BedCovariates& bed, double fr, double theta, double n_mean, Generator& g, Sink& sink) const;
+  ImpactRaw raw(const BedCovariates& bed, double fr, double theta, double n_mean) const;
 };
 
 /// `visitor(kind)` with the model's family kind. A model without distributions is refused before

@@ -94,10 +94,11 @@ PairRaw rising_pair_raw(const detail::RisingPair& p, X&& x_of) {
 }
 
 /// Raw moments of one impact with Fr > 0 under this project's families (EventLaws).
-ImpactRaw splash_impact_raw(const detail::ModelData& model, double chi, double fr, double theta, double n_mean) {
+ImpactRaw splash_impact_raw(const detail::ModelData& model, const detail::BedCovariates& bed, double fr, double theta,
+                            double n_mean) {
   ImpactRaw r;
   const EventLaws& laws = *model.event_laws();
-  const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, chi);
+  const detail::ImpactCentres c = detail::impact_centres(model, fr, theta, bed);
 
   // Rebound: e = e_mean + e_sd z on [0, 1] (its moments closed forms), its angle correlated with z (a
   // pair without a cut).
@@ -152,10 +153,10 @@ ImpactRaw splash_impact_raw(const detail::ModelData& model, double chi, double f
 }
 
 /// Raw moments of one impact (Fr >= 0) under the model's families, with the impact's own.
-ImpactRaw impact_raw(const detail::ModelData& model, double chi, double fr, double theta, double n_mean) {
+ImpactRaw impact_raw(const detail::ModelData& model, const detail::BedCovariates& bed, double fr, double theta, double n_mean) {
   ImpactRaw r;
   if (fr > 0.0) {
-    r = detail::visit_family_kind(model, [&](const auto& kind) { return kind.raw(chi, fr, theta, n_mean); });
+    r = detail::visit_family_kind(model, [&](const auto& kind) { return kind.raw(bed, fr, theta, n_mean); });
   }
   r.fr_cos = fr * std::cos(theta);
   r.fr_sin = fr * std::sin(theta);
@@ -276,15 +277,15 @@ SpeedVariable speed_variable(const Exponential& d) {
 
 }  // namespace
 
-detail::ImpactRaw detail::SplashKind::raw(double chi, double fr, double theta, double n_mean) const {
-  return splash_impact_raw(model, chi, fr, theta, n_mean);
+detail::ImpactRaw detail::SplashKind::raw(const BedCovariates& bed, double fr, double theta, double n_mean) const {
+  return splash_impact_raw(model, bed, fr, theta, n_mean);
 }
 
 EventMoments Bed::moments(double fr, double theta) const {
   detail::require_distributions(*model_);
   const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
   Average average;
-  average.add(impact_raw(model_->data, chi_, fr, theta, n_mean), 1.0);
+  average.add(impact_raw(model_->data, {chi_, bond_}, fr, theta, n_mean), 1.0);
   return average.moments();
 }
 
@@ -315,7 +316,7 @@ EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
       const double f = x.fr_of(xi);
       // The tails of the speed distribution may leave the calibrated range: not an input error.
       const double n_mean = detail::evaluate_ejecta(model_->data, factors_, fr_c_, f, theta).n_ej;
-      average.add(impact_raw(model_->data, chi_, f, theta, n_mean), w * x.density(xi));
+      average.add(impact_raw(model_->data, {chi_, bond_}, f, theta, n_mean), w * x.density(xi));
     });
   }
   return average.moments();

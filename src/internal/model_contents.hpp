@@ -36,11 +36,15 @@ struct UncertaintyBand {
   /// One packing's mean N_ej about the mean over packings: variance n_ej_spread_poisson N_ej +
   /// (n_ej_spread_relative N_ej)^2; of e and e_z: standard deviations.
   double n_ej_spread_relative = 0.0, n_ej_spread_poisson = 0.0, e_spread = 0.0, e_z_spread = 0.0;
+  /// The law's misfit, how far the mean over packings strays from the law beyond its errors, in the
+  /// same forms; in the mean band (docs/theory.md, "Two bands"). Optional in a file: absent, 0.
+  double n_ej_misfit_relative = 0.0, n_ej_misfit_poisson = 0.0, e_misfit = 0.0, e_z_misfit = 0.0;
 };
 
 /// Whether the laws (and a band) need schema version 2.
-inline bool needs_schema_v2(const EjectaLaw& ejecta, const std::optional<CohesionLaw>& cohesion, bool band) {
-  return ejecta.onset_width != 0.0 || ejecta.threshold_angle_exponent != 0.0 ||
+inline bool needs_schema_v2(const ReboundLaw& rebound, const EjectaLaw& ejecta, const std::optional<CohesionLaw>& cohesion,
+                            bool band) {
+  return rebound.bond_energy != 0.0 || ejecta.onset_width != 0.0 || ejecta.threshold_angle_exponent != 0.0 ||
          (cohesion && cohesion->form == CohesionForm::smooth_power_laws) || band;
 }
 

@@ -19,6 +19,28 @@ inline double vertical_restitution(const ReboundLaw& law, double sin_theta) {
   return law.A_z / sin_theta - law.B_z;
 }
 
+/// The bond covariate X = Co (Omega / Omega0)^(1/3); 0 without bridges.
+inline double bond_covariate(double co, double omega, double omega0) {
+  return co > 0.0 && omega > 0.0 ? co * std::cbrt(omega / omega0) : 0.0;
+}
+
+/// Eq. 8 on a bed of bond covariate x: e^2 = e8^2 - c x / Fr^2, floored at 0 (ReboundLaw); e8 itself
+/// where c x = 0, so that a dry bed and the paper's law keep Eq. 8 to the bit.
+inline double restitution_bonded(const ReboundLaw& law, double sin_theta, double fr, double x) {
+  const double e = restitution(law, sin_theta);
+  const double loss = law.bond_energy * x;
+  if (!(loss > 0.0)) return e;
+  const double e2 = e * e - loss / (fr * fr);  // Fr = 0: -infinity, so 0
+  return e2 > 0.0 ? std::sqrt(e2) : 0.0;
+}
+
+/// Eq. 9 on such a bed: scaled by e / e8, the rebound's direction kept.
+inline double vertical_restitution_bonded(const ReboundLaw& law, double sin_theta, double fr, double x) {
+  const double e8 = restitution(law, sin_theta), e_z = vertical_restitution(law, sin_theta);
+  if (!(law.bond_energy * x > 0.0) || !(e8 > 0.0)) return e_z;
+  return e_z * (restitution_bonded(law, sin_theta, fr, x) / e8);
+}
+
 /// Eq. 11. The energy fraction 1 - e^2 is clipped at zero: a fitted Eq. 8 extrapolated below its
 /// calibrated angles may give e > 1, and a negative slope would mean negative ejecta.
 inline double slope_cohesionless(const EjectaLaw& law, double e) {

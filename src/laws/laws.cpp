@@ -22,6 +22,33 @@ double vertical_restitution_mean(const ReboundLaw& law, double theta) {
   return detail::vertical_restitution(law, detail::sin_impact_angle(theta));
 }
 
+double bond_covariate(const CohesionLaw& law, double co, double omega) {
+  detail::check_cohesion(co);
+  detail::check_liquid(omega);
+  return detail::bond_covariate(co, omega, law.omega0);
+}
+
+namespace {
+void check_bonded_rebound(const ReboundLaw& law, double theta, double fr, double x) {
+  detail::check_angle(theta);
+  detail::check_froude(fr);
+  detail::check_non_negative(x, "X", "(a bond covariate)");
+  if (!(law.bond_energy >= 0.0 && law.bond_energy <= 1e300)) {
+    detail::throw_invalid("bond_energy", -1, law.bond_energy, "the bond energy must be finite and >= 0");
+  }
+}
+}  // namespace
+
+double restitution_on_bed(const ReboundLaw& law, double theta, double fr, double x) {
+  check_bonded_rebound(law, theta, fr, x);
+  return detail::restitution_bonded(law, detail::sin_impact_angle(theta), fr, x);
+}
+
+double vertical_restitution_on_bed(const ReboundLaw& law, double theta, double fr, double x) {
+  check_bonded_rebound(law, theta, fr, x);
+  return detail::vertical_restitution_bonded(law, detail::sin_impact_angle(theta), fr, x);
+}
+
 double ejecta_slope_cohesionless(const EjectaLaw& law, double e) {
   if (!(e >= 0.0 && e <= 1.0)) detail::throw_invalid("e", -1, e, "a mean restitution coefficient must be in [0, 1]");
   return detail::slope_cohesionless(law, e);

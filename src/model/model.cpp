@@ -286,7 +286,37 @@ Bed Model::bed(double co, double omega) const {
 }
 
 Bed::Bed(std::shared_ptr<const Model::Impl> model, double co, double omega, CohesionFactors factors, double fr_c)
-    : model_(std::move(model)), co_(co), omega_(omega), factors_(factors), fr_c_(fr_c), chi_(cohesion_covariate(co, omega)) {}
+    : model_(std::move(model)),
+      co_(co),
+      omega_(omega),
+      factors_(factors),
+      fr_c_(fr_c),
+      chi_(cohesion_covariate(co, omega)),
+      bond_(model_->data.cohesion ? detail::bond_covariate(co, omega, model_->data.cohesion->omega0) : 0.0) {}
+
+ReboundMean Bed::rebound(double fr, double theta) const {
+  detail::check_froude(fr);
+  detail::check_angle(theta);
+  check_range(*model_, Variable::fr, fr);
+  check_range(*model_, Variable::theta, theta);
+  const double s = detail::sin_impact_angle(theta);
+  const ReboundLaw& law = model_->data.rebound;
+  return {detail::restitution_bonded(law, s, fr, bond_), detail::vertical_restitution_bonded(law, s, fr, bond_)};
+}
+
+void Bed::rebound(std::size_t n, const double* fr, const double* theta, double* e, double* e_z) const {
+  const ReboundLaw& law = model_->data.rebound;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto index = static_cast<std::ptrdiff_t>(i);
+    detail::check_froude(fr[i], "Fr", index);
+    detail::check_angle(theta[i], "theta", index);
+    check_range(*model_, Variable::fr, fr[i], index);
+    check_range(*model_, Variable::theta, theta[i], index);
+    const double s = detail::sin_impact_angle(theta[i]);
+    if (e) e[i] = detail::restitution_bonded(law, s, fr[i], bond_);
+    if (e_z) e_z[i] = detail::vertical_restitution_bonded(law, s, fr[i], bond_);
+  }
+}
 
 EjectaMean Bed::ejecta(double fr, double theta) const { return checked_ejecta(*model_, factors_, fr_c_, fr, theta); }
 

@@ -84,7 +84,15 @@ ModelSource read_source(ModelReader& root, std::vector<ProvenanceEntry>& provena
   return source;
 }
 
-ReboundLaw read_rebound(ModelReader& root) {
+/// Refuses a key of schema version 2 in a file that declares version 1.
+void require_v2(ModelReader& reader, int schema, std::string_view key) {
+  if (schema < 2) {
+    reader.fail(reader.find(key), key, "needs schema = \"" + std::string(model_schema_v2) + "\" (this file declares \"" +
+                                           std::string(model_schema_v1) + "\")");
+  }
+}
+
+ReboundLaw read_rebound(ModelReader& root, int schema) {
   ModelReader reader(root.origin(), *root.subtable("rebound", true), "rebound");
   ReboundLaw law;
   law.A = reader.number("A", positive, "> 0");
@@ -99,16 +107,12 @@ ReboundLaw read_rebound(ModelReader& root) {
     reader.fail(reader.find("B_z"), "B_z", "A_z - B_z = " + format_number(law.A_z - law.B_z) +
                                                " would give a negative e_z at normal incidence; need B_z <= A_z");
   }
-  reader.reject_unknown({"A", "B", "A_z", "B_z"});
-  return law;
-}
-
-/// Refuses a key of schema version 2 in a file that declares version 1.
-void require_v2(ModelReader& reader, int schema, std::string_view key) {
-  if (schema < 2) {
-    reader.fail(reader.find(key), key, "needs schema = \"" + std::string(model_schema_v2) + "\" (this file declares \"" +
-                                           std::string(model_schema_v1) + "\")");
+  if (reader.find("bond_energy")) {
+    require_v2(reader, schema, "bond_energy");
+    law.bond_energy = reader.number("bond_energy", [](double x) { return x >= 0.0 && x <= 1e3; }, "in [0, 1000]");
   }
+  reader.reject_unknown({"A", "B", "A_z", "B_z", "bond_energy"});
+  return law;
 }
 
 EjectaLaw read_ejecta(ModelReader& root, int schema) {
@@ -360,8 +364,14 @@ UncertaintyBand read_band(ModelReader& root, const toml::table& table, LawSet la
   band.n_ej_spread_poisson = reader.number("n_ej_spread_poisson", non_negative, ">= 0");
   band.e_spread = reader.number("e_spread", non_negative, ">= 0");
   band.e_z_spread = reader.number("e_z_spread", non_negative, ">= 0");
+  for (const auto& [key, field] : {std::pair{"n_ej_misfit_relative", &UncertaintyBand::n_ej_misfit_relative},
+                                   std::pair{"n_ej_misfit_poisson", &UncertaintyBand::n_ej_misfit_poisson},
+                                   std::pair{"e_misfit", &UncertaintyBand::e_misfit},
+                                   std::pair{"e_z_misfit", &UncertaintyBand::e_z_misfit}}) {
+    if (reader.find(key)) band.*field = reader.number(key, [](double x) { return x >= 0.0 && x <= 1e3; }, "in [0, 1000]");
+  }
   reader.reject_unknown({"packings", "coordinates", "covariance", "n_ej_spread_relative", "n_ej_spread_poisson", "e_spread",
-                         "e_z_spread"});
+                         "e_z_spread", "n_ej_misfit_relative", "n_ej_misfit_poisson", "e_misfit", "e_z_misfit"});
   return band;
 }
 
@@ -380,7 +390,7 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
     std::initializer_list<std::string_view> keys;
   };
   const Section sections[] = {
-      {"rebound", {"A", "B", "A_z", "B_z"}},
+      {"rebound", {"A", "B", "A_z", "B_z", "bond_energy"}},
       {"ejecta", {"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent"}},
       {"cohesion", {"Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"}},
   };
@@ -436,9 +446,14 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
   if (data.name.empty()) root.fail(root.find("name"), "name", "must not be empty");
   data.description = root.optional_string("description");
   data.source = read_source(root, data.provenance);
-  data.rebound = read_rebound(root);
+  data.rebound = read_rebound(root, schema);
   data.ejecta = read_ejecta(root, schema);
   data.cohesion = read_cohesion(root, schema);
+  if (data.rebound.bond_energy > 0.0 && !data.cohesion) {
+    const toml::node* c = root_table["rebound"]["bond_energy"].node();
+    throw ModelFileError(origin, c ? line_of(*c) : 0, "rebound.bond_energy",
+                         "a bond energy needs a [cohesion] table (its Omega0 sets the bond covariate)");
+  }
   read_distributions(root, data);
   if (const EventLaws* laws = data.event_laws()) {
     data.e_floor = normal_end(-1.0 / laws->e_cv);

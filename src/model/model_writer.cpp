@@ -70,6 +70,12 @@ toml::table cohesion_table(const CohesionLaw& c) {
   return t;
 }
 
+toml::table rebound_table(const ReboundLaw& r) {
+  toml::table t{{"A", r.A}, {"B", r.B}, {"A_z", r.A_z}, {"B_z", r.B_z}};
+  if (r.bond_energy != 0.0) t.insert("bond_energy", r.bond_energy);
+  return t;
+}
+
 toml::table ejecta_table(const EjectaLaw& e) {
   toml::table t{{"Fr_c0", e.fr_c0}, {"alpha", e.alpha}};
   if (e.onset_width != 0.0) t.insert("onset_width", e.onset_width);
@@ -137,13 +143,20 @@ toml::table band_table(const UncertaintyBand& b) {
     for (std::size_t j = 0; j < n; ++j) row.push_back(b.covariance[i * n + j]);
     rows.push_back(std::move(row));
   }
-  return toml::table{{"packings", b.packings},
-                     {"coordinates", std::move(names)},
-                     {"covariance", std::move(rows)},
-                     {"n_ej_spread_relative", b.n_ej_spread_relative},
-                     {"n_ej_spread_poisson", b.n_ej_spread_poisson},
-                     {"e_spread", b.e_spread},
-                     {"e_z_spread", b.e_z_spread}};
+  toml::table t{{"packings", b.packings},
+                {"coordinates", std::move(names)},
+                {"covariance", std::move(rows)},
+                {"n_ej_spread_relative", b.n_ej_spread_relative},
+                {"n_ej_spread_poisson", b.n_ej_spread_poisson},
+                {"e_spread", b.e_spread},
+                {"e_z_spread", b.e_z_spread}};
+  // The misfit terms, where the fit found any (a file without them reads as 0).
+  for (const auto& [key, value] : {std::pair{"n_ej_misfit_relative", b.n_ej_misfit_relative},
+                                   std::pair{"n_ej_misfit_poisson", b.n_ej_misfit_poisson}, std::pair{"e_misfit", b.e_misfit},
+                                   std::pair{"e_z_misfit", b.e_z_misfit}}) {
+    if (value != 0.0) t.insert(key, value);
+  }
+  return t;
 }
 
 /// One top-level section: a table of one key.
@@ -155,11 +168,12 @@ void section(std::ostream& out, const char* key, toml::table table) {
 
 std::string write_model_toml(const ModelContents& m) {
   std::ostringstream out;
-  const std::string_view schema = needs_schema_v2(m.ejecta, m.cohesion, m.band.has_value()) ? model_schema_v2 : model_schema_v1;
+  const std::string_view schema =
+      needs_schema_v2(m.rebound, m.ejecta, m.cohesion, m.band.has_value()) ? model_schema_v2 : model_schema_v1;
   out << toml_text(toml::table{{"schema", std::string(schema)}}) << "\n" << toml_text(toml::table{{"name", m.name}}) << "\n";
   if (!m.description.empty()) out << toml_text(toml::table{{"description", m.description}}) << "\n";
   section(out, "source", source_table(m));
-  section(out, "rebound", toml::table{{"A", m.rebound.A}, {"B", m.rebound.B}, {"A_z", m.rebound.A_z}, {"B_z", m.rebound.B_z}});
+  section(out, "rebound", rebound_table(m.rebound));
   section(out, "ejecta", ejecta_table(m.ejecta));
   if (m.cohesion) section(out, "cohesion", cohesion_table(*m.cohesion));
   if (const EventLaws* l = m.event_laws()) section(out, "distributions", event_laws_table(*l));

@@ -21,7 +21,8 @@ Means means_of(const detail::LawSet& laws, double fr, double theta, double co, d
   const CohesionFactors f = laws.cohesion ? detail::cohesion(*laws.cohesion, co, omega) : CohesionFactors{};
   const EjectaMean ej = detail::evaluate_ejecta(laws.rebound, laws.ejecta, f, laws.ejecta.fr_c0 * f.fr_c_factor, fr, theta);
   const double s = detail::sin_impact_angle(theta);
-  return {ej.n_ej, detail::restitution(laws.rebound, s), detail::vertical_restitution(laws.rebound, s)};
+  const double x = laws.cohesion ? detail::bond_covariate(co, omega, laws.cohesion->omega0) : 0.0;
+  return {ej.n_ej, detail::restitution_bonded(laws.rebound, s, fr, x), detail::vertical_restitution_bonded(laws.rebound, s, fr, x)};
 }
 
 /// The means with the coordinate at `c` moved by `step` in its own scale (the logarithm's, or the
@@ -47,7 +48,7 @@ UncertaintyBands Model::uncertainty_bands(double fr, double theta, double co, do
   }
   // The checks and range policy of the means themselves.
   const EjectaMean ej = ejecta(fr, theta, co, omega);
-  const ReboundMean rb = rebound(theta);
+  const ReboundMean rb = bed(co, omega).rebound(fr, theta);
   const detail::UncertaintyBand& band = *data.band;
   const std::size_t n = band.coordinates.size();
   // d(means)/d(coordinate) by central differences, a thousandth of the coordinate's own sd wide: well
@@ -72,10 +73,13 @@ UncertaintyBands Model::uncertainty_bands(double fr, double theta, double co, do
   const double relative = band.n_ej_spread_relative * ej.n_ej;
   const Means spread_variance{band.n_ej_spread_poisson * ej.n_ej + relative * relative, band.e_spread * band.e_spread,
                               band.e_z_spread * band.e_z_spread};
+  const double misfit = band.n_ej_misfit_relative * ej.n_ej;
+  const Means misfit_variance{band.n_ej_misfit_poisson * ej.n_ej + misfit * misfit, band.e_misfit * band.e_misfit,
+                              band.e_z_misfit * band.e_z_misfit};
   const double k = static_cast<double>(band.packings);
   Means mean_sd{}, bed_sd{};
   for (int q = 0; q < 3; ++q) {
-    const double mean_variance = parameter_variance[q] + spread_variance[q] / k;
+    const double mean_variance = parameter_variance[q] + spread_variance[q] / k + misfit_variance[q];
     mean_sd[q] = std::sqrt(mean_variance);
     bed_sd[q] = std::sqrt(mean_variance + spread_variance[q]);
   }

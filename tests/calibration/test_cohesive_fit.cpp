@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -37,9 +38,15 @@ std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed,
   std::int64_t id = 0;
   for (const auto& [co, omega] : beds) {
     const auto f = splash::cohesion_factors(t.cohesion, co, omega);
+    splash::CohesionLaw reference;
+    reference.omega0 = t.cohesion.omega0;
+    const double x = splash::bond_covariate(reference, co, omega);
     for (double theta : {10.0, 40.0}) {
       const double e = t.rebound.A - t.rebound.B * std::sin(theta * pi / 180.0);
       for (double fr : froude) {
+        // The rebound on the bed (less the bonds' energy where the truth has one); the ejecta law keeps Eq. 8's e.
+        const double e_bed = splash::restitution_on_bed(t.rebound, theta * pi / 180.0, fr, x);
+        const double e_z_bed = splash::vertical_restitution_on_bed(t.rebound, theta * pi / 180.0, fr, x);
         const double fr_c = splash::threshold_at_restitution(t.ejecta, t.ejecta.fr_c0 * f.fr_c_factor, e);
         const double mean = splash::ejecta_mean(t.ejecta, t.ejecta.alpha * (1 - e * e) * f.n0_factor, fr, fr_c);
         std::poisson_distribution<int> count(mean > 0.0 ? mean : 1e-12);
@@ -50,9 +57,9 @@ std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed,
           rec.theta_deg = theta;
           rec.co = co;
           rec.omega = omega;
-          rec.outcome.rebound = true;
-          rec.outcome.e = e + 0.08 * noise(rng);
-          rec.outcome.e_z = t.rebound.A_z / std::sin(theta * pi / 180.0) - t.rebound.B_z + 0.1 * noise(rng);
+          rec.outcome.rebound = e_bed > 0.05;  // where the bonds hold the impactor it stays
+          rec.outcome.e = e_bed + 0.08 * noise(rng);
+          rec.outcome.e_z = e_z_bed + 0.1 * noise(rng);
           rec.outcome.ejecta.resize(static_cast<std::size_t>(mean > 0.0 ? count(rng) : 0));
           out.push_back(rec);
         }
@@ -83,6 +90,23 @@ TEST(CohesiveFit, RecoversTheCombinedLawOfEqs22To24) {
     EXPECT_GT(est->se_bootstrap, 0.0);
     EXPECT_LT(z_of(*est, truth), 3.0) << est->value << " +- " << est->uncertainty() << " against " << truth;
   }
+}
+
+TEST(CohesiveFit, RecoversTheReboundsBondEnergy) {
+  // Rebounds drawn from e^2 = e8^2 - c Co (Omega/Omega0)^(1/3) / Fr^2 (docs/theory.md, "Rebound on a
+  // wet bed") with c = 0.15: c, A and B within three of their errors, c's coordinate in the band's
+  // covariance; without a bond energy in the truth the fit finds none worth stating.
+  Truth t;
+  t.rebound.bond_energy = 0.15;
+  const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 41), 40, 1, fit::WetLaw::paper);
+  for (const auto& [est, truth] : {std::pair{&f.bond_energy, 0.15}, std::pair{&f.A, 0.87}, std::pair{&f.B, 0.72}}) {
+    EXPECT_GT(est->se_bootstrap, 0.0);
+    EXPECT_LT(z_of(*est, truth), 3.0) << est->value << " +- " << est->uncertainty() << " against " << truth;
+  }
+  EXPECT_EQ(f.coordinates[2], "rebound.bond_energy");
+  EXPECT_GT(f.covariance(2, 2), 0.0);
+  const fit::CohesiveFit none = fit::fit_cohesive(synthetic(Truth{}, 41), 0, 1, fit::WetLaw::paper);
+  EXPECT_LT(none.bond_energy.value, 3.0 * std::max(none.bond_energy.se_fit, 1e-3)) << none.bond_energy.value;
 }
 
 TEST(CohesiveFit, RecoversSeparateBreaksOfThresholdAndSlope) {
@@ -179,10 +203,25 @@ TEST(CohesiveFit, ADryOnlyCampaignKeepsThePapersCohesionLaw) {
   EXPECT_LT(z_of(f.fr_c0, 12.0), 3.0);
 }
 
+/// The fitted law's N_ej at an impact, evaluated by the runtime's public law functions.
+double n_ej_of(const fit::CohesiveFit& f, double co, double omega, double theta_deg, double fr) {
+  const splash::EjectaLaw ejecta{f.fr_c0.value, f.alpha.value, f.onset_width.value, f.gamma.value};
+  splash::CohesionLaw cohesion{f.co_c0.value, f.omega0, f.beta_frc.value, f.beta_n0.value, f.delta_frc.value,
+                               f.delta_n0.value, f.co_c0_n0.value};
+  if (f.law == fit::WetLaw::smooth) cohesion.form = splash::CohesionForm::smooth_power_laws;
+  const auto factors = splash::cohesion_factors(cohesion, co, omega);
+  const double e = f.A.value - f.B.value * std::sin(theta_deg * pi / 180.0);
+  const double fr_c = splash::threshold_at_restitution(ejecta, ejecta.fr_c0 * factors.fr_c_factor, e);
+  return splash::ejecta_mean(ejecta, f.alpha.value * (1.0 - e * e) * factors.n0_factor, fr, fr_c);
+}
+
 TEST(CohesiveFit, CombinedLawOfTheDemDoesNotDependOnTheBootstrap) {
   // On seed 1's Sec. IV campaigns the combined law's least squares has several minima; started only
   // from the series' fits, whose weights include bootstrap errors, it found Fr_c0 = 23.6 without a
-  // bootstrap and 15.6 with 200 refits. The fit now starts from several points and keeps the lowest.
+  // bootstrap and 15.6 with 200 refits. The fit now starts from several points and keeps the lowest:
+  // the same law with and without the bootstrap, its N_ej equal at every point of the campaigns. (Not
+  // every parameter: on these beds the smooth law's threshold break lies beyond Co = 1000, along a
+  // valley where only Fr_c0 Co_c0^-beta is fixed, and Co_c0 ends wherever the steps stop, at 1.5e7.)
   std::vector<results::ImpactRecord> records;
   for (const char* name : {"paper-sec4-co", "paper-sec4-omega", "paper-sec4-threshold"}) {
     auto r = results::read_results(std::string(SPLASH_SOURCE_DIR) + "/results/" + name);
@@ -192,11 +231,14 @@ TEST(CohesiveFit, CombinedLawOfTheDemDoesNotDependOnTheBootstrap) {
   for (const fit::WetLaw law : {fit::WetLaw::paper, fit::WetLaw::smooth}) {
     const fit::CohesiveFit plain = fit::fit_cohesive(records, 0, 1, law), bootstrapped = fit::fit_cohesive(records, 20, 1, law);
     EXPECT_EQ(bootstrapped.bootstrap_samples, 20);
-    for (auto member : {&fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::co_c0,
-                        &fit::CohesiveFit::beta_frc, &fit::CohesiveFit::beta_n0, &fit::CohesiveFit::delta_frc,
-                        &fit::CohesiveFit::delta_n0, &fit::CohesiveFit::onset_width, &fit::CohesiveFit::gamma}) {
+    for (auto member : {&fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::onset_width,
+                        &fit::CohesiveFit::gamma, &fit::CohesiveFit::bond_energy}) {
       EXPECT_NEAR((bootstrapped.*member).value, (plain.*member).value, 1e-6 * (1.0 + std::fabs((plain.*member).value)))
           << fit::wet_law_name(law);
+    }
+    for (const auto& r : records) {
+      const double a = n_ej_of(plain, r.co, r.omega, r.theta_deg, r.fr), b = n_ej_of(bootstrapped, r.co, r.omega, r.theta_deg, r.fr);
+      ASSERT_NEAR(a, b, 1e-6 * (1.0 + a)) << fit::wet_law_name(law) << " at Co " << r.co << ", Omega " << r.omega << ", Fr " << r.fr;
     }
   }
 }

@@ -2,10 +2,13 @@
 // that leaving a packing out tells a law that holds for every packing from one that does not.
 #include "fit/calibration.hpp"
 #include "fit/cross_validation.hpp"
+#include "fit/packing_spread.hpp"
 #include "synthetic_run.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -95,6 +98,49 @@ TEST(CrossValidation, APackingThatEjectsMoreIsMissedWhenLeftOut) {
   const fit::Skill s = fit::skill(odd, &fit::PointCheck::n_ej_z);
   EXPECT_GT(s.worst, 5.0);
   EXPECT_LT(s.within_2, 0.5);
+}
+
+TEST(CrossValidation, TheLawsMisfitIsRecovered) {
+  // One packing, 35 points whose means stray from the law by factors of sd 0.2 (one per point) and
+  // whose e strays by offsets of sd 0.04: the misfit (method of moments over the pooled points, beyond
+  // their standard errors) recovers both within the scatter of 35 samples (about 25 %, two sigma);
+  // for points drawn from the law itself it finds next to none.
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<results::ImpactRecord> strays, exact;
+  const auto law = [](double, double, double theta_deg, double fr) {
+    const double e = 0.87 - 0.72 * std::sin(theta_deg * std::numbers::pi / 180.0);
+    return std::array<double, 3>{0.61 * (1.0 - e * e) * std::max(0.0, fr - 12.0), e, 0.0};
+  };
+  std::int64_t id = 0;
+  for (double theta : {10.0, 20.0, 40.0, 60.0, 90.0}) {
+    for (double fr : {20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0}) {
+      const double factor = 1.0 + 0.2 * noise(rng), shift = 0.04 * noise(rng);
+      const auto means = law(0.0, 0.0, theta, fr);
+      for (auto* out : {&strays, &exact}) {
+        const bool stray = out == &strays;
+        std::poisson_distribution<int> count(means[0] * (stray ? std::max(0.05, factor) : 1.0));
+        for (int r = 0; r < 100; ++r) {
+          results::ImpactRecord rec;
+          rec.id = id++;
+          rec.packing = 1;
+          rec.fr = fr;
+          rec.theta_deg = theta;
+          rec.outcome.rebound = true;
+          rec.outcome.e = means[1] + (stray ? shift : 0.0) + 0.08 * noise(rng);
+          rec.outcome.ejecta.resize(static_cast<std::size_t>(count(rng)));
+          out->push_back(rec);
+        }
+      }
+    }
+  }
+  const fit::PackingSpread misfit = fit::law_misfit(strays, fit::PackingSpread{}, law);
+  EXPECT_EQ(misfit.points, 35u);
+  EXPECT_NEAR(misfit.n_ej_relative, 0.2, 0.05);
+  EXPECT_NEAR(misfit.e, 0.04, 0.01);
+  const fit::PackingSpread none = fit::law_misfit(exact, fit::PackingSpread{}, law);
+  EXPECT_LT(none.n_ej_relative, 0.04);
+  EXPECT_LT(none.e, 0.01);
 }
 
 TEST(CrossValidation, ThePackingsSpreadIsRecovered) {

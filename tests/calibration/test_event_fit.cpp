@@ -118,7 +118,7 @@ void expect_recovers(const splash::Model& model, const fit::EventFit& f) {
 TEST(EventFit, RecoversPoissonFamiliesDrawnByTheRuntime) {
   const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\""), "truth.toml");
   const auto records = draw_impacts(model, 40, 3);
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 0.0);
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), splash::CohesionLaw{}.omega0, 0.0);
   expect_recovers(model, f);
   EXPECT_EQ(f.laws.count, splash::CountFamily::poisson) << "AIC Poisson " << f.aic_poisson << ", NB " << f.aic_negative_binomial;
   // The energy conditioning of the counts is in the truth, so it must win over the point means.
@@ -134,7 +134,7 @@ TEST(EventFit, RecoversAnOverDispersedCount) {
   const splash::Model model =
       splash::Model::from_toml(model_text("count = \"negative_binomial\"\ncount_shape = 3.0"), "truth.toml");
   const auto records = draw_impacts(model, 40, 4);
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 0.0);
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), splash::CohesionLaw{}.omega0, 0.0);
   ASSERT_EQ(f.laws.count, splash::CountFamily::negative_binomial);
   expect_within(f.laws.count_shape, f.count_shape_se, 3.0, "count shape");
 }
@@ -151,7 +151,7 @@ TEST(EventFit, EveryGrainReboundingStillGivesAFiniteLaw) {
       r.outcome.rebound_angle_deg = 40.0;
     }
   }
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 0.0);
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), splash::CohesionLaw{}.omega0, 0.0);
   const splash::LinearPredictor& b = f.laws.rebound_logit;
   const double logit = b.c0 + b.c_ln_fr * std::log(30.0) + b.c_sin * std::sin(20.0 * deg);
   EXPECT_GT(logit, std::log(9.0)) << "P(rebound) above 0.9";
@@ -167,11 +167,11 @@ TEST(EventFit, RecoversTheFamiliesUnderTheRiseCut) {
       splash::Model::from_toml(model_text("count = \"poisson\"", 1.0), "truth.toml");
   ASSERT_EQ(model.event_laws()->ejecta_rise, 1.0);
   const auto records = draw_impacts(model, 25, 8);
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 1.0);
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), splash::CohesionLaw{}.omega0, 1.0);
   EXPECT_EQ(f.laws.ejecta_rise, 1.0);
   EXPECT_EQ(f.ejecta_outside_rise, 0u);
   expect_recovers(model, f);
-  EXPECT_THROW(fit::fit_events(records, model.rebound_law(), -1.0), fit::FitError);
+  EXPECT_THROW(fit::fit_events(records, model.rebound_law(), splash::CohesionLaw{}.omega0, -1.0), fit::FitError);
 }
 
 TEST(EventFit, TheRiseCutIsLeftOffAFamilyWhoseRecordsDoNotObeyIt) {
@@ -189,7 +189,7 @@ TEST(EventFit, TheRiseCutIsLeftOffAFamilyWhoseRecordsDoNotObeyIt) {
       }
     }
   }
-  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), 1.0);
+  const fit::EventFit f = fit::fit_events(records, model.rebound_law(), splash::CohesionLaw{}.omega0, 1.0);
   EXPECT_EQ(f.ejecta_outside_rise, slowed);
   EXPECT_EQ(f.laws.ejecta_rise, 0.0);
 }
@@ -198,7 +198,7 @@ TEST(EventFit, TooFewRecordsAreRefused) {
   const splash::Model model = splash::Model::from_toml(model_text("count = \"poisson\""), "truth.toml");
   auto records = draw_impacts(model, 1, 5);
   records.resize(20);
-  EXPECT_THROW(fit::fit_events(records, model.rebound_law(), 0.0), fit::FitError);
+  EXPECT_THROW(fit::fit_events(records, model.rebound_law(), splash::CohesionLaw{}.omega0, 0.0), fit::FitError);
 }
 
 }  // namespace

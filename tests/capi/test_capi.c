@@ -77,12 +77,35 @@ static void test_default_model(void) {
   splash_ejecta_result one;
   CHECK(splash_bed_ejecta_mean(bed, 60.0, 10 * deg, &one) == SPLASH_OK && one.n_ej == ej.n_ej);
 
+  /* The paper's law has no bond energy: the bed's rebound is Eqs. 8-9, to the bit, batched or not. */
+  double be = 0, bez = 0, bes[3], bezs[3];
+  CHECK(splash_bed_rebound_mean(bed, 60.0, 10 * deg, &be, &bez) == SPLASH_OK && be == e && bez == e_z);
+  CHECK(splash_bed_rebound_mean_n(bed, 3, fr, th, bes, bezs) == SPLASH_OK && bes[0] == e && bezs[2] == e_z);
+  CHECK(splash_bed_rebound_mean(bed, -1.0, 10 * deg, &be, NULL) == SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(strcmp(last_error(), "Fr = -1 is invalid: the impact Froude number must be in [0, 1e4]") == 0);
+
   /* The bed outlives its model. */
   CHECK(splash_model_free(m) == SPLASH_OK);
   CHECK(splash_bed_ejecta_mean(bed, 60.0, 10 * deg, &one) == SPLASH_OK && one.n_ej == ej.n_ej);
   CHECK(splash_bed_free(bed) == SPLASH_OK);
   CHECK(splash_bed_free(NULL) == SPLASH_OK);
   CHECK(splash_model_free(NULL) == SPLASH_OK);
+}
+
+/* dem2d-moist's rebound loses the bonds' energy on a wet bed (docs/theory.md, "Rebound on a wet bed"):
+ * e^2 = e8^2 - c X / Fr^2 with X = Co (Omega / Omega0)^(1/3), here X = 300. */
+static void test_wet_rebound(void) {
+  splash_model* m = NULL;
+  CHECK(splash_model_open("dem2d-moist", SPLASH_RANGE_EXTRAPOLATE, &m) == SPLASH_OK);
+  splash_bed* wet = NULL;
+  CHECK(splash_bed_open(m, 300.0, 0.01, &wet) == SPLASH_OK);
+  double e8 = 0, e = 0, e_z8 = 0, e_z = 0;
+  CHECK(splash_rebound_mean(m, 10 * deg, &e8, &e_z8) == SPLASH_OK);
+  CHECK(splash_bed_rebound_mean(wet, 20.0, 10 * deg, &e, &e_z) == SPLASH_OK);
+  CHECK(e < 0.95 * e8 && e > 0.0);
+  CHECK_NEAR(e_z / e_z8, e / e8, 1e-14); /* the rebound keeps its direction */
+  CHECK(splash_bed_free(wet) == SPLASH_OK);
+  CHECK(splash_model_free(m) == SPLASH_OK);
 }
 
 static void test_error_paths(const char* models_dir) {
@@ -294,6 +317,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   test_default_model();
+  test_wet_rebound();
   test_error_paths(argv[1]);
   test_builtin_list_and_units();
   test_floating_point_guard();

@@ -52,6 +52,12 @@ program test_splash_fortran
     call check(splash_rebound(model, theta(i), e, e_z) == SPLASH_OK .and. e == e3(i) .and. e_z == ez3(i), &
                "batched rebound equals scalar")
   end do
+  ! The paper's law has no bond energy: on any bed its rebound is Eqs. 8-9.
+  call check(splash_bed_rebound(bed, fr, theta, n_bed, n_ej) == SPLASH_OK, "batched bed rebound")
+  call check(all(n_bed == e3) .and. all(n_ej == ez3), "bed rebound of the paper's law is Eqs. 8-9")
+  call check(splash_bed_rebound(bed, fr(2), theta(2), e, e_z) == SPLASH_OK .and. e == e3(2), "scalar bed rebound")
+  call check(splash_bed_rebound(bed, fr, theta(1:2), n_bed, n_ej) == SPLASH_ERROR_INVALID_ARGUMENT, "bed rebound sizes")
+  call check(index(splash_error_message(), "splash_bed_rebound") > 0, "the size message: "//splash_error_message())
 
   ! Bad input: an error status and a message naming the argument, never a floating-point trap.
   call check(splash_ejecta(model, -1.0_c_double, pi / 4, 0.0_c_double, 0.0_c_double, n) &

@@ -7,6 +7,7 @@ numpy broadcasting, and the library's messages as Python exceptions.
 import csv
 import io
 import math
+import os
 import pathlib
 import subprocess
 import sys
@@ -30,6 +31,14 @@ def csv_rows(lines):
 def cli_table(*args):
     out = subprocess.run([SPLASH_CLI, "eval", "--format", "csv", *args], check=True, capture_output=True, text=True).stdout
     return csv_rows(io.StringIO(out))
+
+
+def shipped_model_file(name):
+    """A shipped model file as installed beside the CLI under test (PREFIX/share/splash/models)."""
+    import tomllib
+    prefix = os.path.dirname(os.path.dirname(os.path.abspath(SPLASH_CLI)))
+    with open(os.path.join(prefix, "share", "splash", "models", name + ".toml"), "rb") as f:
+        return tomllib.load(f)
 
 
 def radians(deg):
@@ -120,6 +129,19 @@ class NumpyArrays(unittest.TestCase):
         self.assertEqual(str(detail["regime"][1, 0]), model.ejecta_detail(40.0, radians(20), 100.0, 0.005)["regime"])
         bands = model.uncertainty_bands([20.0, 40.0], radians(10), 100.0, 0.01)
         self.assertEqual(bands["n_ej_bed_sd"][1], model.uncertainty_bands(40.0, radians(10), 100.0, 0.01)["n_ej_bed_sd"])
+
+    def test_a_wet_beds_rebound_loses_the_bonds_energy(self):
+        # docs/theory.md, "Rebound on a wet bed": e^2 = e8^2 - c X / Fr^2, X = Co (Omega/Omega0)^(1/3) = 300.
+        model = splash.Model("dem2d-moist", range_policy="extrapolate")
+        e8, ez8 = model.rebound(radians(10))
+        e, ez = model.bed(300.0, 0.01).rebound(20.0, radians(10))
+        self.assertIs(type(e), float)
+        self.assertAlmostEqual(e * e * 400.0 + 300.0 * shipped_model_file("dem2d-moist")["rebound"]["bond_energy"], e8 * e8 * 400.0, places=9)
+        self.assertAlmostEqual(ez / ez8, e / e8, places=12)
+        self.assertEqual(model.bed(0.0, 0.0).rebound(20.0, radians(10)), (e8, ez8))  # a dry bed: Eqs. 8-9
+        es, ezs = model.bed(300.0, 0.01).rebound(np.array([[20.0, 40.0]]), radians(10))
+        self.assertEqual(es.shape, (1, 2))
+        self.assertEqual(es[0, 0], e)
 
     def test_the_public_api_is_typed_and_documented_with_units(self):
         import inspect, typing

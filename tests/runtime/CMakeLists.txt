@@ -1,6 +1,7 @@
 add_executable(test_runtime
   test_laws.cpp
   test_smooth_laws.cpp
+  test_wet_rebound.cpp
   test_uncertainty_bands.cpp
   test_model.cpp
   test_model_file.cpp

@@ -140,6 +140,23 @@ std::string edited(std::string text, const std::string& from, const std::string&
   return text.replace(at, from.size(), to);
 }
 
+TEST(UncertaintyBands, TheLawsMisfitEntersTheMeanBand) {
+  // docs/theory.md, "Two bands": the misfit (how far the mean over packings strays from the law) adds
+  // its variance to the mean band, and through it to the bed band, with nothing divided by K.
+  const std::string misfit = "n_ej_misfit_relative = 0.2\nn_ej_misfit_poisson = 0.03\ne_misfit = 0.05\ne_z_misfit = 0.1\n";
+  const auto with = splash::Model::from_toml(model_text(no_spread + misfit), "misfit.toml");
+  const auto without = splash::Model::from_toml(model_text(no_spread), "none.toml");
+  const double theta = radians(20.0);
+  const splash::UncertaintyBands a = with.uncertainty_bands(50.0, theta, 10.0, 0.01);
+  const splash::UncertaintyBands p = without.uncertainty_bands(50.0, theta, 10.0, 0.01);
+  const double misfit_n = 0.03 * a.n_ej + 0.04 * a.n_ej * a.n_ej;
+  EXPECT_NEAR(a.n_ej_mean_sd * a.n_ej_mean_sd, p.n_ej_mean_sd * p.n_ej_mean_sd + misfit_n, 1e-12);
+  EXPECT_NEAR(a.n_ej_bed_sd * a.n_ej_bed_sd, a.n_ej_mean_sd * a.n_ej_mean_sd + (p.n_ej_bed_sd * p.n_ej_bed_sd - p.n_ej_mean_sd * p.n_ej_mean_sd), 1e-12);
+  EXPECT_NEAR(a.e_mean_sd * a.e_mean_sd, p.e_mean_sd * p.e_mean_sd + 0.05 * 0.05, 1e-14);
+  EXPECT_NEAR(a.e_z_mean_sd * a.e_z_mean_sd, p.e_z_mean_sd * p.e_z_mean_sd + 0.01, 1e-14);
+  EXPECT_NE(load_error(model_text(no_spread + "e_misfit = -0.1\n")).find("in [0, 1000]"), std::string::npos);
+}
+
 TEST(UncertaintyBands, ABandThatIsNotOneIsRefused) {
   const std::string good = model_text(no_spread);
   EXPECT_EQ(load_error(good), "");

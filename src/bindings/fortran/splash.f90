@@ -43,12 +43,13 @@ module splash
   end type
 
   public :: splash_open, splash_close, splash_model_name, splash_rebound, splash_ejecta, splash_ejecta_detail
-  public :: splash_bed_open, splash_bed_close, splash_bed_threshold, splash_bed_ejecta
+  public :: splash_bed_open, splash_bed_close, splash_bed_threshold, splash_bed_ejecta, splash_bed_rebound
   public :: splash_froude_number, splash_cohesion_number, splash_error_message, splash_version
   public :: splash_builtin_model_count, splash_builtin_model_name
   public :: splash_size_mismatch  ! for the splash_events module: an array-size error with its message
 
-  !> Rebound means (Eqs. 8-9): one angle, or an array of angles.
+  !> Rebound means (Eqs. 8-9): one angle, or an array of angles; a bed without bridges (splash_bed_rebound
+  !> for a wet bed).
   interface splash_rebound
     module procedure rebound_scalar, rebound_array
   end interface
@@ -59,6 +60,10 @@ module splash
   !> Mean number of ejecta on one bed: one impact, or arrays.
   interface splash_bed_ejecta
     module procedure bed_ejecta_scalar, bed_ejecta_array
+  end interface
+  !> Rebound means on one bed (Eqs. 8-9 less the bridges' energy): one impact, or arrays.
+  interface splash_bed_rebound
+    module procedure bed_rebound_scalar, bed_rebound_array
   end interface
 
   interface  ! the C API, as declared in splash.h
@@ -171,6 +176,21 @@ module splash
       integer(c_int64_t), value :: n
       real(c_double), intent(in) :: fr(*), theta(*)
       real(c_double), intent(out) :: n_ej(*)
+      integer(c_int32_t) :: s
+    end function
+    function c_bed_rebound_mean(bed, fr, theta, e, e_z) bind(C, name="splash_bed_rebound_mean") result(s)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: bed
+      real(c_double), value :: fr, theta
+      real(c_double), intent(out) :: e, e_z
+      integer(c_int32_t) :: s
+    end function
+    function c_bed_rebound_mean_n(bed, n, fr, theta, e, e_z) bind(C, name="splash_bed_rebound_mean_n") result(s)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: bed
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: fr(*), theta(*)
+      real(c_double), intent(out) :: e(*), e_z(*)
       integer(c_int32_t) :: s
     end function
     function c_froude_number(speed, diameter, gravity, fr) bind(C, name="splash_froude_number") result(s)
@@ -414,6 +434,26 @@ contains
       return
     end if
     status = c_bed_ejecta_mean_n(bed%handle, size(fr, kind=c_int64_t), fr, theta, n_ej)
+  end function
+
+  function bed_rebound_scalar(bed, fr, theta, e, e_z) result(status)
+    type(splash_bed_t), intent(in) :: bed
+    real(c_double), intent(in) :: fr, theta
+    real(c_double), intent(out) :: e, e_z
+    integer(c_int32_t) :: status
+    status = c_bed_rebound_mean(bed%handle, fr, theta, e, e_z)
+  end function
+
+  function bed_rebound_array(bed, fr, theta, e, e_z) result(status)
+    type(splash_bed_t), intent(in) :: bed
+    real(c_double), intent(in) :: fr(:), theta(:)
+    real(c_double), intent(out) :: e(:), e_z(:)
+    integer(c_int32_t) :: status
+    if (size(theta) /= size(fr) .or. size(e) /= size(fr) .or. size(e_z) /= size(fr)) then
+      status = splash_size_mismatch("splash_bed_rebound", "fr, theta, e, e_z", size(fr))
+      return
+    end if
+    status = c_bed_rebound_mean_n(bed%handle, size(fr, kind=c_int64_t), fr, theta, e, e_z)
   end function
 
   !> Fr = V / sqrt(g d), from SI values (m/s, m, m/s^2).

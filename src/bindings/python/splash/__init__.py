@@ -34,7 +34,7 @@ from . import _events
 from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError, _POLICIES, _EjectaResult,
                     _WarningHandler, _set_warning_handler,
                     _UncertaintyBands, _arrays, _bands_at, _has_bands,
-                    _bed_ejecta_n, _bed_free, _bed_open, _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one,
+                    _bed_ejecta_n, _bed_free, _bed_rebound_n, _bed_open, _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one,
                     _froude, _lib, _model_count, _model_free, _model_name, _model_name_at, _model_open, _ptr,
                     _rebound_n, _string, _vp)
 from ._events import Events, Generator, SPEEDS
@@ -214,7 +214,8 @@ class Model:
         return f"splash.Model({self.name!r})"
 
     def rebound(self, theta: npt.ArrayLike) -> Tuple[FloatOrArray, FloatOrArray]:
-        """Mean restitution coefficients of the impacting grain (Eqs. 8-9).
+        """Mean restitution coefficients of the impacting grain (Eqs. 8-9) on a bed without bridges (a dry
+        bed, or a model without a bond energy); on a wet bed, :meth:`Bed.rebound`.
 
         Parameters
         ----------
@@ -424,6 +425,26 @@ class Bed:
         out = np.empty_like(a)
         _check(_bed_ejecta_n(self._handle, a.size, _ptr(a), _ptr(b), _ptr(out)))
         return _like_inputs(out, fr, theta)
+
+    def rebound(self, fr: npt.ArrayLike, theta: npt.ArrayLike) -> Tuple[FloatOrArray, FloatOrArray]:
+        """Mean restitution coefficients on this bed: Eqs. 8-9 less the energy of the bridges broken,
+        e^2 = e_8^2 - c Co (Omega/Omega0)^(1/3) / Fr^2 (docs/theory.md, "Rebound on a wet bed").
+
+        Parameters
+        ----------
+        fr, theta : array_like
+            As in :meth:`ejecta`, broadcast.
+
+        Returns
+        -------
+        e, e_z : float or ndarray
+            Floats for scalars, else arrays of the broadcast shape; :meth:`Model.rebound`'s on a dry
+            bed or for a model without a bond energy.
+        """
+        a, b = _arrays(fr, theta)
+        e, e_z = np.empty_like(a), np.empty_like(a)
+        _check(_bed_rebound_n(self._handle, a.size, _ptr(a), _ptr(b), _ptr(e), _ptr(e_z)))
+        return _like_inputs(e, fr, theta), _like_inputs(e_z, fr, theta)
 
     def sample(self, fr: npt.ArrayLike, theta: npt.ArrayLike, generator: Generator) -> Events:
         """Splash events of impacts, drawn in order (docs/distributions.md).

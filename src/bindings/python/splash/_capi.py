@@ -62,6 +62,7 @@ _bed_open = _declare("splash_bed_open", _vp, ctypes.c_double, ctypes.c_double, c
 _bed_free = _declare("splash_bed_free", _vp)
 _bed_threshold = _declare("splash_bed_threshold", _vp, _double_p)
 _bed_ejecta_n = _declare("splash_bed_ejecta_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p)
+_bed_rebound_n = _declare("splash_bed_rebound_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p, _double_p)
 _froude = _declare("splash_froude_number", ctypes.c_double, ctypes.c_double, ctypes.c_double, _double_p)
 _cohesion = _declare("splash_cohesion_number", ctypes.c_double, ctypes.c_double, ctypes.c_double, ctypes.c_double,
                      _double_p)
