@@ -91,6 +91,10 @@ void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int boots
                      {&CohesiveFit::A, &CohesiveFit::B, &CohesiveFit::A_z, &CohesiveFit::B_z, &CohesiveFit::fr_c0,
                       &CohesiveFit::alpha, &CohesiveFit::co_c0, &CohesiveFit::beta_frc, &CohesiveFit::beta_n0});
   if (f.bond_energy.value > 0.0) add_packing_spread(f, packings, {&CohesiveFit::bond_energy});
+  // The floor's spread only where every packing's rebounds have one (0 means none bound there).
+  if (f.e_floor.value > 0.0 && std::all_of(packings.begin(), packings.end(), [](const auto& p) { return p.e_floor.value > 0.0; })) {
+    add_packing_spread(f, packings, {&CohesiveFit::e_floor});
+  }
   if (law == WetLaw::smooth) add_packing_spread(f, packings, {&CohesiveFit::onset_width, &CohesiveFit::gamma});
   // The Omega exponents' spread over the packings whose beds vary in Omega: a packing without such
   // beds keeps the paper's values, which are no sample of it.
@@ -103,7 +107,8 @@ void calibrate_wet(Calibration& c, const RecordsByPacking& by_packing, int boots
     add_packing_spread(f, packings, {&CohesiveFit::co_c0_n0});
   }
   add_series_spread(f, c.wet_packings);
-  fit_distributions(c, splash::ReboundLaw{f.A.value, f.B.value, f.A_z.value, f.B_z.value, f.bond_energy.value}, f.omega0);
+  fit_distributions(c, splash::ReboundLaw{f.A.value, f.B.value, f.A_z.value, f.B_z.value, f.bond_energy.value, f.e_floor.value},
+                    f.omega0);
   c.wet = std::move(f);
 }
 

@@ -320,17 +320,17 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
   const WetRebound rebound_fit = fit_wet_rebound(rebounds, out.omega0);
   const Result& r8 = rebound_fit.e;
   const Result& r9 = rebound_fit.e_z;
-  const bool bonded = r8.value.size() > 2;
+  const bool bonded = r8.value.size() > 2, floored = r8.value.size() > 3;
   const auto rebound_sd = bootstrap_spread(all, bootstrap, seed, [&](const Impacts& s) {
-    const WetRebound w = fit_wet_rebound(rebounds_of(s), out.omega0);
-    return std::vector<double>{w.e.value[0], w.e.value[1], w.e_z.value[0], w.e_z.value[1],
-                               w.e.value.size() > 2 ? w.e.value[2] : 0.0};
+    const splash::ReboundLaw w = fit_wet_rebound(rebounds_of(s), out.omega0).law();
+    return std::vector<double>{w.A, w.B, w.A_z, w.B_z, w.bond_energy, w.e_floor};
   }, &out.bootstrap_samples);
   out.A = estimate_of(r8, 0, rebound_sd, 0);
   out.B = estimate_of(r8, 1, rebound_sd, 1);
   out.A_z = estimate_of(r9, 0, rebound_sd, 2);
   out.B_z = estimate_of(r9, 1, rebound_sd, 3);
   out.bond_energy = bonded ? estimate_of(r8, 2, rebound_sd, 4) : Estimate{0.0, 0.0, 0.0};
+  out.e_floor = floored ? estimate_of(r8, 3, rebound_sd, 5) : Estimate{0.0, 0.0, 0.0};
 
   // One line per bed at the smallest angle (10 deg in the paper's campaigns).
   out.theta_ref = HUGE_VAL;
@@ -432,6 +432,7 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
   // The covariance a model's mean band propagates: the rebound's, then the combined law's.
   out.coordinates = {"rebound.A", "rebound.B"};
   if (bonded) out.coordinates.push_back("rebound.bond_energy");
+  if (floored) out.coordinates.push_back("rebound.e_floor");
   out.coordinates.insert(out.coordinates.end(), {"rebound.A_z", "rebound.B_z"});
   const Eigen::Index k8 = r8.covariance.rows(), kr = k8 + 2;
   for (const auto& parameter : layout.parameters) out.coordinates.push_back(coordinate_of(parameter.name, layout.single_break_is_n0s));

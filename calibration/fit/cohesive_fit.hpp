@@ -55,6 +55,7 @@ struct CohesiveFit {
   /// The rebound's bond energy (splash::ReboundLaw::bond_energy), fitted with A and B; 0 where the
   /// rebounds do not fall with cohesion. The ejecta law keeps Eq. 8's e (N0 = alpha (1 - e^2)).
   Estimate bond_energy;
+  Estimate e_floor;  ///< the least mean e the bonds' loss leaves a rebound (ReboundLaw::e_floor); 0 where it does not bind
   /// Eqs. 22-24 (with N0^(0) = alpha (1 - e^2), Eq. 11) over every impact; Omega0 fixed.
   Estimate fr_c0, alpha, co_c0, beta_frc, beta_n0, delta_frc, delta_n0;
   Estimate co_c0_n0;  ///< N0's own break (CohesionLaw::co_c0_n0); 0 where the law has one break

@@ -132,6 +132,10 @@ void add_cohesion(ModelContents& m, Contents& c, const CohesiveFit& f) {
     m.rebound.bond_energy = rounded(f.bond_energy.value);
     c.error("rebound.bond_energy", f.bond_energy.uncertainty());
   }
+  if (f.e_floor.value > 0.0) {
+    m.rebound.e_floor = rounded(f.e_floor.value);
+    c.error("rebound.e_floor", f.e_floor.uncertainty());
+  }
   law.beta_frc = rounded(f.beta_frc.value);
   law.beta_n0 = rounded(f.beta_n0.value);
   law.delta_frc = rounded(f.delta_frc.value);

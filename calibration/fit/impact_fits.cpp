@@ -56,7 +56,8 @@ double bond_covariate_of(const results::ImpactRecord& r, double omega0) {
 }
 
 splash::ReboundLaw WetRebound::law() const {
-  return {e.value[0], e.value[1], e_z.value[0], e_z.value[1], e.value.size() > 2 ? e.value[2] : 0.0};
+  const auto at = [&](Eigen::Index i) { return e.value.size() > i ? e.value[i] : 0.0; };
+  return {at(0), at(1), e_z.value[0], e_z.value[1], at(2), at(3)};
 }
 
 WetRebound fit_wet_rebound(const Impacts& rebounds, double omega0) {
@@ -64,22 +65,38 @@ WetRebound fit_wet_rebound(const Impacts& rebounds, double omega0) {
   for (std::size_t i = 0; i < rebounds.size(); ++i) x[i] = bond_covariate_of(*rebounds[i], omega0);
   WetRebound out;
   out.e = fit_restitution(rebounds);
+  // The law with p = (A, B, c[, floor]), c and the floor clamped to their ranges inside (a fit that
+  // ends outside is refused below).
+  const auto fit_with = [&](std::vector<Parameter> start) {
+    return least_squares(start, rebounds.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
+      const splash::ReboundLaw law{p[0], p[1], 0.0, 0.0, std::max(0.0, p[2]), p.size() > 3 ? std::clamp(p[3], 0.0, 1.0) : 0.0};
+      for (std::size_t i = 0; i < rebounds.size(); ++i) {
+        const auto* r = rebounds[i];
+        res[static_cast<Eigen::Index>(i)] = r->outcome.e - splash::restitution_on_bed(law, splash::radians(r->theta_deg), r->fr, x[i]);
+      }
+    });
+  };
   try {
-    // c is clamped at 0 inside (the law takes no negative bond energy): a fit that ends there is
-    // Eq. 8's, and so is one whose Jacobian vanishes on the way.
-    const Result bonded = least_squares({{"A", out.e.value[0]}, {"B", out.e.value[1]}, {"bond_energy", 0.1}}, rebounds.size(),
-                                        [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
-                                          const splash::ReboundLaw law{p[0], p[1], 0.0, 0.0, std::max(0.0, p[2])};
-                                          for (std::size_t i = 0; i < rebounds.size(); ++i) {
-                                            const auto* r = rebounds[i];
-                                            res[static_cast<Eigen::Index>(i)] =
-                                                r->outcome.e - splash::restitution_on_bed(law, splash::radians(r->theta_deg), r->fr, x[i]);
-                                          }
-                                        });
-    if (bonded.value[2] > 0.0) out.e = bonded;
+    const Result bonded = fit_with({{"A", out.e.value[0]}, {"B", out.e.value[1]}, {"bond_energy", 0.1}});
+    if (bonded.value[2] > 0.0) {
+      out.e = bonded;
+      // The floor only where it binds: enough rebounds whose bed the bonds' loss takes below it, else
+      // nothing in the rebounds determines it.
+      const Result floored = fit_with({{"A", bonded.value[0]}, {"B", bonded.value[1]}, {"bond_energy", bonded.value[2]}, {"e_floor", 0.3}});
+      const splash::ReboundLaw no_floor{floored.value[0], floored.value[1], 0.0, 0.0, floored.value[2]};
+      std::size_t below = 0;
+      for (std::size_t i = 0; i < rebounds.size(); ++i) {
+        const auto* r = rebounds[i];
+        below += splash::restitution_on_bed(no_floor, splash::radians(r->theta_deg), r->fr, x[i]) < floored.value[3];
+      }
+      if (floored.value[2] > 0.0 && floored.value[3] > 0.0 && floored.value[3] < 1.0 && below >= min_rebounds_at_floor) {
+        out.e = floored;
+      }
+    }
   } catch (const FitError&) {
   }
-  const splash::ReboundLaw e_law{out.e.value[0], out.e.value[1], 0.0, 0.0, out.e.value.size() > 2 ? out.e.value[2] : 0.0};
+  const splash::ReboundLaw e_law{out.e.value[0], out.e.value[1], 0.0, 0.0, out.e.value.size() > 2 ? out.e.value[2] : 0.0,
+                                 out.e.value.size() > 3 ? out.e.value[3] : 0.0};
   out.e_z = least_squares({{"A_z", 0.3}, {"B_z", 0.15}}, rebounds.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
     splash::ReboundLaw law = e_law;
     law.A_z = p[0];

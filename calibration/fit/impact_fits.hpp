@@ -31,11 +31,13 @@ Result fit_vertical_restitution(const Impacts& rebounds);
 double bond_covariate_of(const results::ImpactRecord& r, double omega0);
 
 /// The rebound on wet beds (splash::ReboundLaw::bond_energy) as the runtime evaluates it, over
-/// rebounds: e^2 = (A - B sin(theta))^2 - c X / Fr^2 with parameters A, B, bond_energy; then Eq. 9
-/// scaled like e (parameters A_z, B_z) with that rebound. Where the rebounds give c < 0 (cohesion
+/// rebounds: e^2 = (A - B sin(theta))^2 - c X / Fr^2 with parameters A, B, bond_energy, and the floor
+/// e_floor where at least min_rebounds_at_floor rebounds lie where the loss would take e below it; then
+/// Eq. 9 scaled like e (parameters A_z, B_z) with that rebound. Where the rebounds give c < 0 (cohesion
 /// does not lower e), c is held at 0: Eqs. 8-9 alone, two parameters each.
+inline constexpr std::size_t min_rebounds_at_floor = 30;
 struct WetRebound {
-  Result e;    ///< A, B and, where it is > 0, bond_energy
+  Result e;    ///< A, B and, where it is > 0, bond_energy, then e_floor where it binds
   Result e_z;  ///< A_z, B_z
   splash::ReboundLaw law() const;
 };

@@ -147,6 +147,7 @@ void wet_summary(Text& t, const Calibration& c, const std::string& model_path) {
                                  : "combined law (Eqs. 22-24; --wet-law paper):\n");
   common_rows(t, f.A, f.B, f.A_z, f.B_z, "Fr_c0", f.fr_c0, f.alpha);
   row(t, "bond c", f.bond_energy, 0.0);
+  row(t, "e_floor", f.e_floor, 0.0);
   if (f.law == WetLaw::smooth) {
     row(t, "onset w", f.onset_width, 0.0);
     row(t, "gamma", f.gamma, 0.0);
@@ -209,6 +210,7 @@ Json cohesive_laws(const CohesiveFit& f) {
             {"A_z", estimate(f.A_z)},
             {"B_z", estimate(f.B_z)},
             {"bond_energy", estimate(f.bond_energy)},
+            {"e_floor", estimate(f.e_floor)},
             {"Fr_c0", estimate(f.fr_c0)},
             {"alpha", estimate(f.alpha)},
             {"Co_c0", estimate(f.co_c0)},

@@ -23,13 +23,16 @@ namespace splash {
 /// on a wet bed"): with bond_energy = c > 0, e^2 = (A - B sin(theta))^2 - c X / Fr^2, floored at 0,
 /// where X = Co (Omega / Omega0)^(1/3) is the bond covariate (bond_covariate: the Co and Omega
 /// dependence of the bond energy of Eq. 31), and e_z scales with e (the rebound's direction kept).
-/// The paper's law has c = 0: Eqs. 8-9 on every bed.
+/// The loss stops at e_floor: a grain that rebounds at all leaves with at least that mean e (or Eq. 8's,
+/// if lower); one the bonds would hold below it is captured, which is the rebound probability's part
+/// (docs/distributions.md). The paper's law has c = 0: Eqs. 8-9 on every bed.
 struct ReboundLaw {
   double A = 0.87;
   double B = 0.72;
   double A_z = 0.30;
   double B_z = 0.15;
   double bond_energy = 0.0;  ///< c >= 0, dimensionless (an energy in units of m g d / 2 per unit X)
+  double e_floor = 0.0;      ///< in [0, 1]: the least mean e the bonds' loss leaves a rebound; 0: none
 };
 
 /// Ejecta of a cohesionless bed, Eqs. 10-11: N_ej = N0(theta) (Fr - Fr_c0) above the threshold, zero below,
@@ -113,7 +116,8 @@ SPLASH_API double vertical_restitution_mean(const ReboundLaw& law, double theta)
 SPLASH_API double bond_covariate(const CohesionLaw& law, double co, double omega);
 
 /// The mean restitution coefficient on a bed of bond covariate x >= 0 (ReboundLaw): Eq. 8 with the
-/// bond energy taken from the rebound, sqrt(max(0, e^2 - c x / Fr^2)); Eq. 8 itself where c x = 0.
+/// bond energy taken from the rebound, sqrt(max(0, e^2 - c x / Fr^2)), no lower than min(e, e_floor);
+/// Eq. 8 itself where c x = 0.
 /// theta in radians, [1e-6, pi/2]; Fr in [0, 1e4] (at Fr = 0 with c x > 0: 0). Throws Error naming
 /// the argument otherwise.
 SPLASH_API double restitution_on_bed(const ReboundLaw& law, double theta, double fr, double x);

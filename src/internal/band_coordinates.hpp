@@ -44,6 +44,7 @@ inline BandCoordinate band_coordinate(LawSet& laws, std::string_view name) {
       {"rebound.A_z", &laws.rebound.A_z},
       {"rebound.B_z", &laws.rebound.B_z},
       {"rebound.bond_energy", &laws.rebound.bond_energy},
+      {"rebound.e_floor", &laws.rebound.e_floor},
       {"ejecta.Fr_c0", &laws.ejecta.fr_c0},
       {"ejecta.alpha", &laws.ejecta.alpha},
       {"ejecta.onset_width", &laws.ejecta.onset_width},

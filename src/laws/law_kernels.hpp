@@ -24,14 +24,16 @@ inline double bond_covariate(double co, double omega, double omega0) {
   return co > 0.0 && omega > 0.0 ? co * std::cbrt(omega / omega0) : 0.0;
 }
 
-/// Eq. 8 on a bed of bond covariate x: e^2 = e8^2 - c x / Fr^2, floored at 0 (ReboundLaw); e8 itself
-/// where c x = 0, so that a dry bed and the paper's law keep Eq. 8 to the bit.
+/// Eq. 8 on a bed of bond covariate x: e^2 = e8^2 - c x / Fr^2, no lower than min(e8, e_floor)
+/// (ReboundLaw); e8 itself where c x = 0, so that a dry bed and the paper's law keep Eq. 8 to the bit.
 inline double restitution_bonded(const ReboundLaw& law, double sin_theta, double fr, double x) {
   const double e = restitution(law, sin_theta);
   const double loss = law.bond_energy * x;
   if (!(loss > 0.0)) return e;
-  const double e2 = e * e - loss / (fr * fr);  // Fr = 0: -infinity, so 0
-  return e2 > 0.0 ? std::sqrt(e2) : 0.0;
+  const double e2 = e * e - loss / (fr * fr);  // Fr = 0: -infinity, so the floor
+  const double floor = e < law.e_floor ? e : law.e_floor;
+  const double bonded = e2 > 0.0 ? std::sqrt(e2) : 0.0;
+  return bonded > floor ? bonded : floor;
 }
 
 /// Eq. 9 on such a bed: scaled by e / e8, the rebound's direction kept.

@@ -36,6 +36,9 @@ void check_bonded_rebound(const ReboundLaw& law, double theta, double fr, double
   if (!(law.bond_energy >= 0.0 && law.bond_energy <= 1e300)) {
     detail::throw_invalid("bond_energy", -1, law.bond_energy, "the bond energy must be finite and >= 0");
   }
+  if (!(law.e_floor >= 0.0 && law.e_floor <= 1.0)) {
+    detail::throw_invalid("e_floor", -1, law.e_floor, "the rebound's floor must be in [0, 1]");
+  }
 }
 }  // namespace
 

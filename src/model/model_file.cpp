@@ -111,7 +111,12 @@ ReboundLaw read_rebound(ModelReader& root, int schema) {
     require_v2(reader, schema, "bond_energy");
     law.bond_energy = reader.number("bond_energy", [](double x) { return x >= 0.0 && x <= 1e3; }, "in [0, 1000]");
   }
-  reader.reject_unknown({"A", "B", "A_z", "B_z", "bond_energy"});
+  if (reader.find("e_floor")) {
+    require_v2(reader, schema, "e_floor");
+    if (!(law.bond_energy > 0.0)) reader.fail(reader.find("e_floor"), "e_floor", "needs bond_energy > 0 (it bounds the bonds' loss)");
+    law.e_floor = reader.number("e_floor", [](double x) { return x >= 0.0 && x <= 1.0; }, "in [0, 1]");
+  }
+  reader.reject_unknown({"A", "B", "A_z", "B_z", "bond_energy", "e_floor"});
   return law;
 }
 
@@ -390,7 +395,7 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
     std::initializer_list<std::string_view> keys;
   };
   const Section sections[] = {
-      {"rebound", {"A", "B", "A_z", "B_z", "bond_energy"}},
+      {"rebound", {"A", "B", "A_z", "B_z", "bond_energy", "e_floor"}},
       {"ejecta", {"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent"}},
       {"cohesion", {"Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"}},
   };

@@ -73,6 +73,7 @@ toml::table cohesion_table(const CohesionLaw& c) {
 toml::table rebound_table(const ReboundLaw& r) {
   toml::table t{{"A", r.A}, {"B", r.B}, {"A_z", r.A_z}, {"B_z", r.B_z}};
   if (r.bond_energy != 0.0) t.insert("bond_energy", r.bond_energy);
+  if (r.e_floor != 0.0) t.insert("e_floor", r.e_floor);
   return t;
 }
 

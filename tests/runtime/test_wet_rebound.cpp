@@ -54,6 +54,25 @@ TEST(WetRebound, Eq8FarAboveTheBondEnergyAndCaptureBelowIt) {
   EXPECT_EQ(splash::restitution_on_bed(wet_law, theta, 0.0, x), 0.0);
 }
 
+TEST(WetRebound, TheLossStopsAtTheFloor) {
+  // With e_floor, a grain that rebounds leaves with at least min(e8, e_floor): below the Fr where the
+  // bonds' loss would take e under it, e is the floor (the capture is the rebound probability's part).
+  splash::ReboundLaw floored = wet_law;
+  floored.e_floor = 0.37;
+  const double theta = radians(10.0), x = 1000.0;
+  const double e8 = splash::restitution_mean(floored, theta);
+  EXPECT_EQ(splash::restitution_on_bed(floored, theta, 10.0, x), 0.37);
+  EXPECT_EQ(splash::restitution_on_bed(floored, theta, 0.0, x), 0.37);
+  EXPECT_EQ(splash::restitution_on_bed(floored, theta, 60.0, x), splash::restitution_on_bed(wet_law, theta, 60.0, x));
+  EXPECT_NEAR(splash::vertical_restitution_on_bed(floored, theta, 10.0, x) / splash::vertical_restitution_mean(floored, theta),
+              0.37 / e8, 1e-14);
+  // Where Eq. 8 itself is below the floor (a steep impact), the floor does not raise it.
+  floored.e_floor = 0.9;
+  EXPECT_EQ(splash::restitution_on_bed(floored, radians(90.0), 5.0, x), splash::restitution_mean(floored, radians(90.0)));
+  floored.e_floor = 1.5;
+  EXPECT_THROW(splash::restitution_on_bed(floored, theta, 20.0, x), splash::Error);
+}
+
 TEST(WetRebound, ADryBedAndALawWithoutBondEnergyKeepEq8ToTheBit) {
   const splash::ReboundLaw paper;  // bond_energy = 0
   for (double deg : {1.0, 10.0, 45.0, 90.0}) {
@@ -114,7 +133,10 @@ TEST(WetRebound, ModelFilesRefuseABadBondEnergy) {
     EXPECT_NE(std::string(e.what()).find("needs schema"), std::string::npos) << e.what();
   }
   expect_each_edit_refused(bonded_model(), {{"bond_energy = 0.145", "bond_energy = -0.1", "in [0, 1000]"},
-                                            {"bond_energy = 0.145", "bond_energy = 1e5", "in [0, 1000]"}});
+                                            {"bond_energy = 0.145", "bond_energy = 1e5", "in [0, 1000]"},
+                                            {"bond_energy = 0.145", "bond_energy = 0.145\ne_floor = 1.2", "in [0, 1]"},
+                                            {"bond_energy = 0.145", "e_floor = 0.3", "needs bond_energy > 0"}});
+  EXPECT_EQ(splash::Model::from_toml(bonded_model("0.145\ne_floor = 0.37"), "floor.toml").rebound_law().e_floor, 0.37);
   std::string dry = bonded_model();
   const auto cohesion = dry.find("[cohesion]");
   dry.erase(cohesion, dry.find("[range]") - cohesion);
@@ -130,13 +152,15 @@ TEST(WetRebound, TheEventsReboundWithTheBedsRestitution) {
   // The events' e is a truncated normal on [0, 1] about the bed's mean e with the model's coefficient
   // of variation (docs/distributions.md): with the bond energy, about the lower e of the bed, and the
   // drawn rebounds follow it.
-  // dem2d-moist as shipped (its fitted bond energy) and without the term.
+  // dem2d-moist as shipped (its fitted bond energy and floor) and without the terms.
   std::ifstream in(std::string(SPLASH_MODELS_DIR) + "/dem2d-moist.toml");
   const std::string bonded((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto line = bonded.find("\nbond_energy = ");
-  ASSERT_NE(line, std::string::npos);
   std::string text = bonded;
-  text.erase(line, text.find('\n', line + 1) - line);
+  for (const char* key : {"\nbond_energy = ", "\ne_floor = "}) {
+    const auto line = text.find(key);
+    ASSERT_NE(line, std::string::npos) << key;
+    text.erase(line, text.find('\n', line + 1) - line);
+  }
   const auto policy = splash::RangePolicy::extrapolate;
   const splash::Model model = splash::Model::from_toml(bonded, "bonded.toml").with_range_policy(policy);
   const splash::Bed plain = splash::Model::from_toml(text, "plain.toml").with_range_policy(policy).bed(300.0, 0.01);
