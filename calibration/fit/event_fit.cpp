@@ -150,19 +150,26 @@ std::vector<const results::ImpactRecord*> rebounds_the_law_allows(const std::vec
 
 void fit_restitution_spread(const std::vector<const results::ImpactRecord*>& rebounds, const ReboundCentre& centre,
                             EventFit& out) {
-  auto mean_e = [&](const results::ImpactRecord* r) { return centre(*r); };
+  // The centres do not depend on e_cv: once per rebound, not twice per rebound and likelihood call.
+  std::vector<double> mean_e;
+  mean_e.reserve(rebounds.size());
+  for (const auto* r : rebounds) mean_e.push_back(centre(*r));
   const LikelihoodFit f = maximise_likelihood(
       [&](const Eigen::VectorXd& p) {
         const double cv = std::exp(p[0]);
         double nll = 0.0;
-        for (const auto* r : rebounds) nll -= log_truncated_pdf(r->outcome.e, mean_e(r), cv * mean_e(r), 0.0, 1.0);
+        for (std::size_t i = 0; i < rebounds.size(); ++i) {
+          nll -= log_truncated_pdf(rebounds[i]->outcome.e, mean_e[i], cv * mean_e[i], 0.0, 1.0);
+        }
         return nll;
       },
       Eigen::VectorXd::Constant(1, std::log(0.3)), Eigen::VectorXd::Constant(1, 0.1));
   out.laws.e_cv = std::exp(f.value[0]);
   out.e_cv_se = out.laws.e_cv * f.standard_error[0];
   std::vector<double> u;
-  for (const auto* r : rebounds) u.push_back(truncated_cdf(r->outcome.e, mean_e(r), out.laws.e_cv * mean_e(r), 0.0, 1.0));
+  for (std::size_t i = 0; i < rebounds.size(); ++i) {
+    u.push_back(truncated_cdf(rebounds[i]->outcome.e, mean_e[i], out.laws.e_cv * mean_e[i], 0.0, 1.0));
+  }
   out.goodness.push_back(ks("e", std::move(u)));
 }
 

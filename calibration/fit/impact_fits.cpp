@@ -55,10 +55,15 @@ double bond_covariate_of(const results::ImpactRecord& r, double omega0) {
   return splash::bond_covariate(reference, r.co, r.omega);
 }
 
-splash::ReboundLaw WetRebound::law() const {
+namespace {
+/// The rebound law of a fit of e (A, B, then bond_energy and e_floor where fitted), e_z's terms given.
+splash::ReboundLaw law_of_e(const Result& e, double a_z, double b_z) {
   const auto at = [&](Eigen::Index i) { return e.value.size() > i ? e.value[i] : 0.0; };
-  return {at(0), at(1), e_z.value[0], e_z.value[1], at(2), at(3)};
+  return {at(0), at(1), a_z, b_z, at(2), at(3)};
 }
+}  // namespace
+
+splash::ReboundLaw WetRebound::law() const { return law_of_e(e, e_z.value[0], e_z.value[1]); }
 
 WetRebound fit_wet_rebound(const Impacts& rebounds, double omega0) {
   std::vector<double> x(rebounds.size());
@@ -95,8 +100,7 @@ WetRebound fit_wet_rebound(const Impacts& rebounds, double omega0) {
     }
   } catch (const FitError&) {
   }
-  const splash::ReboundLaw e_law{out.e.value[0], out.e.value[1], 0.0, 0.0, out.e.value.size() > 2 ? out.e.value[2] : 0.0,
-                                 out.e.value.size() > 3 ? out.e.value[3] : 0.0};
+  const splash::ReboundLaw e_law = law_of_e(out.e, 0.0, 0.0);
   out.e_z = least_squares({{"A_z", 0.3}, {"B_z", 0.15}}, rebounds.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
     splash::ReboundLaw law = e_law;
     law.A_z = p[0];

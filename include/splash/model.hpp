@@ -178,7 +178,7 @@ class SPLASH_API Bed {
   Regime regime() const noexcept { return factors_.cohesive ? Regime::cohesive : Regime::cohesionless; }
 
   /// Rebound means of one impact on this bed (Fr in [0, 1e4], theta in [1e-6, pi/2] rad): Eqs. 8-9 less
-  /// the energy of the bridges broken (ReboundLaw::bond_energy); Model::rebound's on a dry bed or for a
+  /// the energy of the bridges broken, down to its floor (ReboundLaw); Model::rebound's on a dry bed or for a
   /// model without a bond energy. Inputs are checked as by ejecta().
   ReboundMean rebound(double fr, double theta) const;
   /// Rebound means over n impacts on this bed; outputs may be null to skip them. Every element is

@@ -126,8 +126,9 @@ SPLASH_C_API int32_t splash_bed_ejecta_mean(const splash_bed* bed, double fr, do
 SPLASH_C_API int32_t splash_bed_ejecta_mean_n(const splash_bed* bed, int64_t n, const double* fr,
                                               const double* theta, double* n_ej);
 /* Rebound means of one impact on the bed, or of n impacts (e or e_z may be null to skip): Eqs. 8-9
- * less the energy of the bridges broken, e^2 = e8^2 - c Co (Omega/Omega0)^(1/3) / Fr^2 (docs/theory.md,
- * "Rebound on a wet bed"); splash_rebound_mean's for a dry bed or a model without a bond energy. */
+ * less the energy of the bridges broken, e^2 = e8^2 - c Co (Omega/Omega0)^(1/3) / Fr^2, no lower than
+ * min(e8, e_floor) (docs/theory.md, "Rebound on a wet bed"); splash_rebound_mean's for a dry bed or a
+ * model without a bond energy. Fr in [0, 1e4], theta in [1e-6, pi/2] rad; errors as for the ejecta. */
 SPLASH_C_API int32_t splash_bed_rebound_mean(const splash_bed* bed, double fr, double theta, double* e, double* e_z);
 SPLASH_C_API int32_t splash_bed_rebound_mean_n(const splash_bed* bed, int64_t n, const double* fr,
                                                const double* theta, double* e, double* e_z);

@@ -428,7 +428,8 @@ class Bed:
 
     def rebound(self, fr: npt.ArrayLike, theta: npt.ArrayLike) -> Tuple[FloatOrArray, FloatOrArray]:
         """Mean restitution coefficients on this bed: Eqs. 8-9 less the energy of the bridges broken,
-        e^2 = e_8^2 - c Co (Omega/Omega0)^(1/3) / Fr^2 (docs/theory.md, "Rebound on a wet bed").
+        e^2 = e_8^2 - c Co (Omega/Omega0)^(1/3) / Fr^2, no lower than min(e_8, e_floor) (docs/theory.md,
+        "Rebound on a wet bed").
 
         Parameters
         ----------
