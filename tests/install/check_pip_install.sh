@@ -29,7 +29,10 @@ use_package "$work/venv/bin/python"
 "$work/venv/bin/python" -m pip wheel --no-build-isolation --no-index --no-deps --quiet -w "$work/wheels" "$source_dir" \
   > "$work/wheel.log" 2>&1 || { cat "$work/wheel.log"; exit 1; }
 wheel=$(ls "$work"/wheels/splash_aeolian-*.whl)
-/usr/bin/python3 -m zipfile -l "$wheel" | grep -q "splash/libsplash.so" || { echo "the wheel carries no libsplash"; exit 1; }
+# Read the listing in Python: `zipfile -l | grep -q` dies of a broken pipe under pipefail when grep
+# stops reading at the first match.
+/usr/bin/python3 -c 'import sys, zipfile; sys.exit(not any(n.startswith("splash/libsplash.so") for n in zipfile.ZipFile(sys.argv[1]).namelist()))' \
+  "$wheel" || { echo "the wheel carries no libsplash"; exit 1; }
 /usr/bin/python3 -m venv --system-site-packages "$work/venv2"
 "$work/venv2/bin/python" -m pip install --no-index --quiet "$wheel" > "$work/pip2.log" 2>&1 || { cat "$work/pip2.log"; exit 1; }
 use_package "$work/venv2/bin/python"
