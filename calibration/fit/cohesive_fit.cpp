@@ -94,6 +94,7 @@ struct CombinedLayout {
   std::vector<Parameter> parameters;
   splash::CohesionLaw fixed = paper_cohesion;
   bool single_break_is_n0s = false;
+  splash::OnsetScale onset_scale = splash::OnsetScale::threshold;
 };
 
 struct CombinedLaw {
@@ -108,6 +109,7 @@ std::vector<Parameter>::iterator find_parameter(CombinedLayout& layout, const st
 
 CombinedLaw law_of(const CombinedLayout& layout, const Eigen::VectorXd& p) {
   CombinedLaw law{{}, layout.fixed};
+  law.ejecta.onset_scale = layout.onset_scale;
   for (std::size_t i = 0; i < layout.parameters.size(); ++i) {
     const std::string& name = layout.parameters[i].name;
     const double v = p[static_cast<Eigen::Index>(i)];
@@ -121,6 +123,7 @@ CombinedLaw law_of(const CombinedLayout& layout, const Eigen::VectorXd& p) {
     if (name == "log_beta_N0") law.cohesion.beta_n0 = std::exp(v);
     if (name == "log_onset_width") law.ejecta.onset_width = std::exp(v);
     if (name == "log_gamma") law.ejecta.threshold_angle_exponent = std::exp(v);
+    if (name == "kappa") law.ejecta.cohesive_threshold_angle_shift = v;
     if (name == "delta_Frc") law.cohesion.delta_frc = v;
     if (name == "delta_N0") law.cohesion.delta_n0 = v;
   }
@@ -131,14 +134,15 @@ CombinedLaw law_of(const CombinedLayout& layout, const Eigen::VectorXd& p) {
 /// library's own functions. A trial step can push the threshold or the onset beyond what the library
 /// accepts (a large logarithm or exponent): such a law ejects nothing there.
 double combined_mean(const CombinedLaw& law, const splash::CohesionFactors& f, double e, double fr) {
-  const double n0 = splash::ejecta_slope_cohesionless(law.ejecta, e) * f.n0_factor;
-  const double fr_c = law.ejecta.fr_c0 * f.fr_c_factor;
-  const bool hinge = law.ejecta.onset_width == 0.0 && law.ejecta.threshold_angle_exponent == 0.0;
-  if (hinge) return fr > fr_c ? splash::ejecta_mean_linear(n0, fr, fr_c) : 0.0;
   const splash::EjectaLaw& ej = law.ejecta;
-  if (!(fr_c < 1e12) || !(ej.onset_width < 1e6) || !(ej.threshold_angle_exponent < 1e3)) return 0.0;
-  const double at_angle = splash::threshold_at_restitution(ej, fr_c, e);
-  return at_angle < 1e12 ? splash::ejecta_mean(ej, n0, fr, at_angle) : 0.0;
+  const double fr_c = ej.fr_c0 * f.fr_c_factor;
+  const bool hinge = ej.onset_width == 0.0 && ej.threshold_angle_exponent == 0.0 && ej.cohesive_threshold_angle_shift == 0.0;
+  if (hinge) return fr > fr_c ? splash::ejecta_mean_linear(splash::ejecta_slope_cohesionless(ej, e) * f.n0_factor, fr, fr_c) : 0.0;
+  if (!(fr_c < 1e12) || !(ej.onset_width < 1e6) || !(ej.threshold_angle_exponent < 1e3) ||
+      !(std::fabs(ej.cohesive_threshold_angle_shift) < 1e3)) {
+    return 0.0;
+  }
+  return splash::ejecta_mean_on_bed(ej, f, e, fr);
 }
 
 /// The impacts of the combined fit by point: the law depends on an impact's bed, angle and Fr only, so
@@ -170,6 +174,19 @@ class CombinedProblem {
   }
   std::size_t point_of(std::size_t impact) const { return point_of_[impact]; }
   double count(std::size_t impact) const { return static_cast<double>(impacts_[impact]->outcome.ejecta.size()); }
+  /// A law's mean, no lower than a thousandth of a grain: a grain seen where the law gives none (the
+  /// hinge below threshold) is then a large but finite misfit.
+  static double floored_mean(double mu) { return mu > 1e-3 ? mu : 1e-3; }
+  /// The Poisson deviance residual of an impact's count against a point's mean: sign(y - mu) times the
+  /// root of 2 (y ln(y / mu) - (y - mu)). Its sum of squares is the Poisson deviance, which is minimal
+  /// at the maximum-likelihood law: a count's variance grows with its mean, so an impact near the
+  /// onset (mean below a grain) weighs as much as its information, where least squares on the counts
+  /// let the far-above points (means of 10 to 40, variances as large) decide the onset.
+  static double deviance_residual(double y, double mu) {
+    const double m = floored_mean(mu);
+    const double d = 2.0 * ((y > 0.0 ? y * std::log(y / m) : 0.0) - (y - m));
+    return std::copysign(std::sqrt(d > 0.0 ? d : 0.0), y - m);
+  }
 
  private:
   struct Point {
@@ -182,21 +199,24 @@ class CombinedProblem {
   std::vector<std::size_t> point_of_;
 };
 
-/// Eqs. 22-24 with Eq. 11 (or their smooth form), fitted to every impact, e(theta) from the rebound fit;
-/// evaluated with the runtime library's own functions, so the fitted law is the one the model file
-/// will give.
+/// Eqs. 22-24 with Eq. 11 (or their smooth form), fitted to every impact by Poisson maximum likelihood
+/// (the deviance, CombinedProblem::deviance_residual), e(theta) from the rebound fit; evaluated with
+/// the runtime library's own functions, so the fitted law is the one the model file will give.
 Result fit_combined(const CombinedLayout& layout, const Impacts& impacts, const splash::ReboundLaw& rebound) {
   const CombinedProblem problem(impacts, rebound);
   std::vector<double> mean;
   return least_squares(layout.parameters, impacts.size(), [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
     problem.means(law_of(layout, p), mean);
-    for (std::size_t i = 0; i < problem.impacts(); ++i) res[static_cast<Eigen::Index>(i)] = problem.count(i) - mean[problem.point_of(i)];
+    for (std::size_t i = 0; i < problem.impacts(); ++i) {
+      res[static_cast<Eigen::Index>(i)] = CombinedProblem::deviance_residual(problem.count(i), mean[problem.point_of(i)]);
+    }
   });
 }
 
-/// The covariance of the combined law's parameters at `best` by the sandwich (Huber-White) estimator:
-/// (J^T J)^-1 (sum_i r_i^2 g_i g_i^T) (J^T J)^-1 over impacts. The least-squares covariance assumes
-/// one residual variance for all; a count's grows with its mean, and this estimate does not assume it.
+/// The covariance of the combined law's parameters at `best` by the sandwich (Huber-White) estimator
+/// of the Poisson score sum_i (y_i - mu_i) g_i / mu_i: A^-1 B A^-1 with A = sum_i g_i g_i^T / mu_i and
+/// B = sum_i (y_i - mu_i)^2 g_i g_i^T / mu_i^2 over impacts. It does not assume the Poisson variance
+/// (the counts are overdispersed, and the packings differ), only that the law's mean is right.
 Eigen::MatrixXd sandwich_covariance(const CombinedLayout& layout, const Impacts& impacts, const splash::ReboundLaw& rebound,
                                     const Eigen::VectorXd& best) {
   const CombinedProblem problem(impacts, rebound);
@@ -216,18 +236,19 @@ Eigen::MatrixXd sandwich_covariance(const CombinedLayout& layout, const Impacts&
   Eigen::MatrixXd bread = Eigen::MatrixXd::Zero(p, p), meat = Eigen::MatrixXd::Zero(p, p);
   for (std::size_t i = 0; i < problem.impacts(); ++i) {
     const Eigen::RowVectorXd gi = g.row(static_cast<Eigen::Index>(problem.point_of(i)));
-    const double r = problem.count(i) - at[problem.point_of(i)];
-    bread += gi.transpose() * gi;
+    const double mu = CombinedProblem::floored_mean(at[problem.point_of(i)]);
+    const double r = (problem.count(i) - mu) / mu;
+    bread += (gi.transpose() * gi) / mu;
     meat += (r * r) * (gi.transpose() * gi);
   }
   const Eigen::MatrixXd inverse = bread.completeOrthogonalDecomposition().pseudoInverse();
   return inverse * meat * inverse;
 }
 
-/// The combined law's least squares has several minima on these data (the threshold's and N0's breaks
+/// The combined law's deviance has several minima on these data (the threshold's and N0's breaks
 /// trade against each other): started from the series' values alone, the fit landed in one or another
 /// as the bootstrap changed the series' weights. It starts from those values, the paper's, and a grid
-/// of thresholds and breaks around each, and keeps the lowest sum of squares.
+/// of thresholds and breaks around each, and keeps the lowest deviance.
 /// A parameter's start from the paper's law (Eqs. 18-19, 28-30), and for the smooth law's own terms an
 /// onset half the threshold wide and the energy argument's gamma = 1/2.
 double paper_start(const std::string& name) {
@@ -242,6 +263,7 @@ double paper_start(const std::string& name) {
   if (name == "delta_Frc") return c.delta_frc;
   if (name == "delta_N0") return c.delta_n0;
   if (name == "log_onset_width" || name == "log_gamma") return std::log(0.5);
+  if (name == "kappa") return 0.0;
   throw FitError("no start for parameter " + name);
 }
 
@@ -296,6 +318,7 @@ std::string coordinate_of(const std::string& parameter, bool single_break_is_n0s
   const std::string key = name == "Fr_c0" || name == "alpha" ? "ejecta." + name
                           : name == "onset_width"           ? "ejecta.onset_width"
                           : name == "gamma"                 ? "ejecta.threshold_angle_exponent"
+                          : name == "kappa"                 ? "ejecta.cohesive_threshold_angle_shift"
                           : name == "Co_c0_N0" && single_break_is_n0s ? "cohesion.Co_c0"
                                                                       : "cohesion." + name;
   return (logarithm ? "ln " : "") + key;
@@ -351,7 +374,10 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
     if (s.variable == "Omega" && s.fr_c && s.n0 && (!omega_series || s.lines.size() > omega_series->lines.size())) omega_series = &s;
   }
   CombinedLayout layout;
-  if (smooth) layout.fixed.form = splash::CohesionForm::smooth_power_laws;
+  if (smooth) {
+    layout.fixed.form = splash::CohesionForm::smooth_power_laws;
+    layout.onset_scale = splash::OnsetScale::cohesionless_threshold;
+  }
   layout.parameters = {{"log_Fr_c0", std::log(co_series ? co_series->fr_c->plateau.value : 12.0)}, {"log_alpha", std::log(0.6)}};
   // The smooth law's onset width, gamma and Co exponents are fitted as logarithms: they must be > 0
   // (its cohesion factors tend to the cohesionless law as Co -> 0 only then), so none needs a bound.
@@ -363,6 +389,9 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
     const double beta_frc = co_series->fr_c->exponent.value, beta_n0 = -co_series->n0->exponent.value;
     layout.parameters.push_back(smooth ? Parameter{"log_beta_Frc", std::log(std::max(beta_frc, 0.05))} : Parameter{"beta_Frc", beta_frc});
     layout.parameters.push_back(smooth ? Parameter{"log_beta_N0", std::log(std::max(beta_n0, 0.05))} : Parameter{"beta_N0", beta_n0});
+    // The bonds' part of the smooth law's threshold has an angle dependence of its own (EjectaLaw):
+    // on the most cohesive beds the DEM's threshold rises with the angle where the dry one falls.
+    if (smooth) layout.parameters.push_back({"kappa", 0.0});
   }
   if (omega_series) {
     layout.parameters.push_back({"delta_Frc", omega_series->fr_c->exponent.value});
@@ -468,6 +497,7 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
   out.co_c0_n0 = {law.cohesion.co_c0_n0, 0.0, 0.0};
   out.onset_width = {law.ejecta.onset_width, 0.0, 0.0};
   out.gamma = {law.ejecta.threshold_angle_exponent, 0.0, 0.0};
+  out.kappa = {law.ejecta.cohesive_threshold_angle_shift, 0.0, 0.0};
   out.beta_frc = {law.cohesion.beta_frc, 0.0, 0.0};
   out.beta_n0 = {law.cohesion.beta_n0, 0.0, 0.0};
   out.delta_frc = {law.cohesion.delta_frc, 0.0, 0.0};
@@ -480,7 +510,7 @@ CohesiveFit fit_cohesive(const std::vector<results::ImpactRecord>& records, int 
                 : name == "log_Co_c0_N0" ? (layout.single_break_is_n0s ? &out.co_c0 : &out.co_c0_n0)
                 : name == "beta_Frc" || name == "log_beta_Frc" ? &out.beta_frc
                 : name == "beta_N0" || name == "log_beta_N0" ? &out.beta_n0
-                : name == "log_onset_width" ? &out.onset_width : name == "log_gamma" ? &out.gamma
+                : name == "log_onset_width" ? &out.onset_width : name == "log_gamma" ? &out.gamma : name == "kappa" ? &out.kappa
                 : name == "delta_Frc" ? &out.delta_frc : &out.delta_n0;
     const double scale = name.rfind("log_", 0) == 0 ? e->value : 1.0;
     e->se_fit = scale * se;

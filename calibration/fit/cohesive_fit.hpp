@@ -60,6 +60,7 @@ struct CohesiveFit {
   Estimate fr_c0, alpha, co_c0, beta_frc, beta_n0, delta_frc, delta_n0;
   Estimate co_c0_n0;  ///< N0's own break (CohesionLaw::co_c0_n0); 0 where the law has one break
   Estimate onset_width, gamma;  ///< the smooth law's onset and threshold angle exponent (EjectaLaw); 0 for the paper's
+  Estimate kappa;               ///< the smooth law's shift of the bonds' threshold angle exponent (EjectaLaw); 0 for the paper's
   double omega0 = 0.01;
   bool co_fitted = false;     ///< beds at several Co: beta and Co_c0 fitted (else kept at the paper's)
   bool omega_fitted = false;  ///< beds at several Omega > 0: the deltas fitted (else kept at the paper's)

@@ -144,8 +144,11 @@ void add_cohesion(ModelContents& m, Contents& c, const CohesiveFit& f) {
     law.form = splash::CohesionForm::smooth_power_laws;
     m.ejecta.onset_width = rounded(f.onset_width.value);
     m.ejecta.threshold_angle_exponent = rounded(f.gamma.value);
+    m.ejecta.cohesive_threshold_angle_shift = rounded(f.kappa.value);
+    m.ejecta.onset_scale = splash::OnsetScale::cohesionless_threshold;
     c.error("ejecta.onset_width", f.onset_width.uncertainty());
     c.error("ejecta.threshold_angle_exponent", f.gamma.uncertainty());
+    if (f.kappa.value != 0.0) c.error("ejecta.cohesive_threshold_angle_shift", f.kappa.uncertainty());
   }
   m.cohesion = law;
   // The two bands (Model::uncertainty_bands): the parameters' covariance and the packings' spread.

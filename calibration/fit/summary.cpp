@@ -220,7 +220,8 @@ Json cohesive_laws(const CohesiveFit& f) {
             {"delta_Frc", estimate(f.delta_frc)},
             {"delta_N0", estimate(f.delta_n0)},
             {"onset_width", estimate(f.onset_width)},
-            {"threshold_angle_exponent", estimate(f.gamma)}};
+            {"threshold_angle_exponent", estimate(f.gamma)},
+            {"cohesive_threshold_angle_shift", estimate(f.kappa)}};
   Json series = Json::array();
   for (const auto& s : f.series) {
     series.push_back({{"variable", s.variable}, {"fixed", s.fixed}, {"Fr_c", power_law(s.fr_c)}, {"N0", power_law(s.n0)},

@@ -1,21 +1,25 @@
 #!/usr/bin/python3
 """Candidate laws for the mean ejecta count on wet beds, N_ej(Fr, theta, Co, Omega), ranked by how well
-they predict impacts they were not fitted on. Each law is fitted by least squares over every impact (as
-`splash-calibrate fit` fits the combined law), the rebound e(theta) = A - B sin(theta) from the same
-impacts; then refitted with one bed left out (its point means pooled over packings predicted) and with
-one packing left out (its point means predicted). z = (DEM mean - law) / error, the error holding the
-DEM mean's standard error and the packings' spread of a point mean (relative, estimated from the
-training packings, over the root of the packings behind the mean), as `fit --validate` scores them.
-Prints a Markdown table: each law's parameters, AIC (Gaussian, over impacts) against the paper's form,
-and the shares of left-out points with Fr >= 20 within |z| <= 1 and 2, and the worst |z|.
+they predict impacts they were not fitted on. Each law is fitted by Poisson maximum likelihood over
+every impact (the deviance, as `splash-calibrate fit` fits the combined law), the rebound e(theta) =
+A - B sin(theta) from the same impacts; then refitted with one bed left out (its point means pooled
+over packings predicted) and with one packing left out (its point means predicted). z = (DEM mean -
+law) / error, the error holding the DEM mean's standard error and the packings' spread of a point mean
+(relative, estimated from the training packings, over the root of the packings behind the mean), as
+`fit --validate` scores them. Prints a Markdown table: each law's parameters, AIC (Poisson deviance
+plus twice the parameters) against the paper's form, and the shares of left-out points with Fr >= 20
+within |z| <= 1 and 2, and the worst |z|.
 
 The laws, all N_ej = N0 Fr_c g(Fr / Fr_c) with N0 = alpha (1 - e^2) f_N(Co, Omega) and
 Fr_c = Fr_c0 f_F(Co, Omega) (1 - e^2)^-gamma (docs/theory.md):
-  g: the hinge max(0, x - 1) of Eq. 10, or its smooth onset w softplus((x - 1) / w), shifted to 0 at x = 0;
+  g: the hinge max(0, x - 1) of Eq. 10, or its smooth onset w softplus((x - 1) / w), shifted to 0 at x = 0,
+     its width w relative to Fr_c or to the cohesionless threshold Fr_c0 (1 - e^2)^-gamma;
   f: the paper's clipped power laws (Eqs. 22-23) with one break or N0's own, or the smooth broken power
      laws f_F = 1 + X_F, f_N = 1 / (1 + X_N), X = (Co / Co_c)^beta (Omega / Omega0)^delta;
   gamma: 0 (the paper's angle-free threshold), 1/2 (a threshold on the energy the bed takes,
-     (1 - e^2) Fr^2) or fitted.
+     (1 - e^2) Fr^2) or fitted;
+  kappa: 0, or the bonds' part of the threshold, Fr_c0 (f_F - 1), with its own angle exponent,
+     Fr_c = Fr_c0 [(1 - e^2)^-gamma + (f_F - 1) (1 - e^2)^(kappa - gamma)] (EjectaLaw).
 Bounded as the calibration bounds them: exponents >= 0 (cohesion neither raises N0 nor lowers Fr_c),
 breaks at or above the smallest wet Co (below it no bed resolves them).
 
@@ -32,16 +36,21 @@ from law_ranking import print_ranking, shared_by_packings  # beside this script
 from results_io import load_impacts
 
 OMEGA0 = 0.01
-# name -> (onset, cohesion form, gamma): onset "hinge" or "smooth"; cohesion "one break", "two breaks",
-# "smooth"; gamma 0, 0.5 or None (fitted).
+SMALLEST_MEAN = 1e-3  # a law's mean below it counts as it (as the calibration's deviance does)
+# name -> (onset, cohesion form, gamma, kappa): onset "hinge", "smooth" (width relative to Fr_c) or
+# "smooth, cohesionless width"; cohesion "one break", "two breaks", "smooth"; gamma 0, 0.5 or None
+# (fitted); kappa fitted (True) or 0.
 CANDIDATES = {
-    "paper: Eqs. 22-24, one break": ("hinge", "one break", 0.0),
-    "N0's own break (dem2d-moist 0.1)": ("hinge", "two breaks", 0.0),
-    "+ smooth onset": ("smooth", "two breaks", 0.0),
-    "smooth power laws": ("hinge", "smooth", 0.0),
-    "smooth onset, smooth power laws": ("smooth", "smooth", 0.0),
-    "smooth onset, smooth power laws, gamma = 1/2": ("smooth", "smooth", 0.5),
-    "smooth onset, smooth power laws, gamma fitted": ("smooth", "smooth", None),
+    "paper: Eqs. 22-24, one break": ("hinge", "one break", 0.0, False),
+    "N0's own break (dem2d-moist 0.1)": ("hinge", "two breaks", 0.0, False),
+    "+ smooth onset": ("smooth", "two breaks", 0.0, False),
+    "smooth power laws": ("hinge", "smooth", 0.0, False),
+    "smooth onset, smooth power laws": ("smooth", "smooth", 0.0, False),
+    "smooth onset, smooth power laws, gamma = 1/2": ("smooth", "smooth", 0.5, False),
+    "smooth onset, smooth power laws, gamma fitted": ("smooth", "smooth", None, False),
+    "... the onset's width of the cohesionless threshold": ("smooth, cohesionless width", "smooth", None, False),
+    "... the bonds' threshold angle shift kappa": ("smooth", "smooth", None, True),
+    "... both: dem2d-moist": ("smooth, cohesionless width", "smooth", None, True),
 }
 
 
@@ -59,7 +68,6 @@ class Points:
         self.n = np.array([len(c) for c in counts], dtype=float)
         self.mean = np.array([c.mean() for c in counts])
         self.se = np.array([c.std(ddof=1) / math.sqrt(len(c)) if len(c) > 1 else 0.0 for c in counts])
-        self.squares_within = sum(float(((c - c.mean()) ** 2).sum()) for c in counts)
         self.packings = np.array([len({r["packing"] for r in groups[k]}) for k in keys], dtype=float)
         self.sin = np.sin(np.radians(self.theta))
 
@@ -73,14 +81,16 @@ def rebound_law(impacts):
 
 
 def parameter_names(candidate):
-    onset, cohesion, gamma = candidate
+    onset, cohesion, gamma, kappa = candidate
     names = ["ln Fr_c0", "ln alpha", "ln Co_c0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"]
     if cohesion != "one break":
         names.append("ln Co_c0_N0")
-    if onset == "smooth":
+    if onset != "hinge":
         names.append("ln w")
     if gamma is None:
         names.append("gamma")
+    if kappa:
+        names.append("kappa")
     return names
 
 
@@ -90,7 +100,7 @@ def softplus(x):
 
 def ejecta(candidate, p, pts, rebound):
     """N_ej of the law with parameters p (a dict by name) at the points."""
-    onset, cohesion, gamma = candidate
+    onset, cohesion, gamma, _ = candidate
     a, b = rebound
     energy = np.clip(1.0 - (a - b * pts.sin) ** 2, 1e-12, None)
     wet = (pts.co > 0) & (pts.omega > 0)
@@ -105,38 +115,45 @@ def ejecta(candidate, p, pts, rebound):
         f_f, f_n = np.maximum(1.0, x_f), np.minimum(1.0, 1.0 / x_n)
     f_f, f_n = np.where(wet, f_f, 1.0), np.where(wet, f_n, 1.0)
     g = 0.5 if gamma == 0.5 else p.get("gamma", 0.0)
-    fr_c = np.exp(p["ln Fr_c0"]) * f_f * energy ** -g
+    cohesionless = np.exp(p["ln Fr_c0"]) * energy ** -g
+    fr_c = cohesionless * (1.0 + (f_f - 1.0) * energy ** p.get("kappa", 0.0))
     n0 = np.exp(p["ln alpha"]) * energy * f_n
-    x = pts.fr / fr_c
-    if onset == "smooth":
-        w = np.exp(p["ln w"])
-        shape = w * (softplus((x - 1.0) / w) - softplus(-1.0 / w))
-    else:
-        shape = np.maximum(0.0, x - 1.0)
-    return n0 * fr_c * shape
+    if onset == "hinge":
+        return n0 * np.maximum(0.0, pts.fr - fr_c)
+    scale = np.exp(p["ln w"]) * (cohesionless if onset == "smooth, cohesionless width" else fr_c)
+    return n0 * scale * (softplus((pts.fr - fr_c) / scale) - softplus(-fr_c / scale))
 
 
 START = {"ln Fr_c0": math.log(15.0), "ln alpha": math.log(0.5), "ln Co_c0": math.log(5.0), "beta_Frc": 0.1,
          "beta_N0": 0.5, "delta_Frc": 0.05, "delta_N0": 0.2, "ln Co_c0_N0": math.log(5.0), "ln w": math.log(0.3),
-         "gamma": 0.5}
+         "gamma": 0.5, "kappa": 0.0}
 
 
 def bounds(name, co_floor):
     if name in ("ln Co_c0", "ln Co_c0_N0"):
         return math.log(co_floor), math.log(1e5)
     return {"ln Fr_c0": (0.0, math.log(300.0)), "ln alpha": (math.log(1e-3), math.log(10.0)), "ln w": (math.log(0.01), math.log(3.0)),
-            "gamma": (0.0, 3.0)}.get(name, (0.0, 5.0))
+            "gamma": (0.0, 3.0), "kappa": (-5.0, 5.0)}.get(name, (0.0, 5.0))
+
+
+def deviance_residuals(pts, mu):
+    """Signed roots of each point's Poisson deviance over its impacts, 2 n (y ln(y / mu) - (y - mu)) at
+    the point mean y: their squares sum to the impacts' deviance less a constant of the data."""
+    mu = np.maximum(mu, SMALLEST_MEAN)
+    y = pts.mean
+    deviance = 2.0 * pts.n * (np.where(y > 0, y * np.log(np.maximum(y, 1e-300) / mu), 0.0) - (y - mu))
+    return np.sign(y - mu) * np.sqrt(np.maximum(deviance, 0.0))
 
 
 def fit(candidate, pts, rebound):
-    """Least squares over impacts (sqrt(n) (point mean - law) per point), bounded, from a grid of
-    starts: the parameters (dict) and the sum of squares over impacts."""
+    """Poisson maximum likelihood over impacts (deviance_residuals), bounded, from a grid of starts: the
+    parameters (dict) and the deviance less a constant of the data."""
     names = parameter_names(candidate)
     co_floor = pts.co[(pts.co > 0) & (pts.omega > 0)].min()
     lower, upper = zip(*(bounds(k, co_floor) for k in names))
 
     def residuals(v):
-        r = np.sqrt(pts.n) * (pts.mean - ejecta(candidate, dict(zip(names, v)), pts, rebound))
+        r = deviance_residuals(pts, ejecta(candidate, dict(zip(names, v)), pts, rebound))
         return np.nan_to_num(r, nan=1e6, posinf=1e6, neginf=-1e6)  # a trial step beyond any sensible law
 
     best = None
@@ -150,7 +167,7 @@ def fit(candidate, pts, rebound):
                 continue
             if best is None or r.cost < best.cost:
                 best = r
-    return dict(zip(names, best.x)), 2.0 * best.cost + pts.squares_within
+    return dict(zip(names, best.x)), 2.0 * best.cost
 
 
 def packing_spread(impacts):
@@ -186,7 +203,7 @@ def main():
     print(f"{len(impacts)} impacts, {len({(r['co'], r['omega']) for r in impacts})} beds, "
           f"{len({r['packing'] for r in impacts})} packings; left-out points with Fr >= 20.\n")
     print_ranking(CANDIDATES, impacts, lambda c: fit(c, pooled, rebound),
-                  lambda c, fold_of, pooled_points: cross_validate(c, impacts, fold_of, pooled_points), len(impacts), "impact")
+                  lambda c, fold_of, pooled_points: cross_validate(c, impacts, fold_of, pooled_points), "impact")
 
 
 if __name__ == "__main__":

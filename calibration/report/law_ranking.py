@@ -28,14 +28,20 @@ def shown(parameters):
     return ", ".join(f"{k.replace('ln ', '')} {math.exp(v) if k.startswith('ln ') else v:.3g}" for k, v in parameters.items())
 
 
-def print_ranking(candidates, impacts, fit_all, cross_validate, count, what):
-    """Fits each candidate (fit_all(candidate) -> (parameters, sum of squares over `count` items)),
-    cross-validates it (cross_validate(candidate, fold_of, pooled) -> |z| of the left-out points) by
-    bed and by packing, and prints the Markdown table; `what` names the items ("impact", "rebound")."""
+def gaussian_deviance(squares, count):
+    """-2 log-likelihood, up to a constant, of a least-squares fit with `squares` over `count` items."""
+    return count * math.log(squares / count)
+
+
+def print_ranking(candidates, impacts, fit_all, cross_validate, what):
+    """Fits each candidate (fit_all(candidate) -> (parameters, -2 log-likelihood up to a constant
+    shared by the candidates)), cross-validates it (cross_validate(candidate, fold_of, pooled) -> |z| of
+    the left-out points) by bed and by packing, and prints the Markdown table; `what` names the items
+    ("impact", "rebound")."""
     rows, aic = [], {}
     for name, candidate in candidates.items():
-        p, squares = fit_all(candidate)
-        aic[name] = count * math.log(squares / count) + 2 * len(p)
+        p, deviance = fit_all(candidate)
+        aic[name] = deviance + 2 * len(p)
         bed_out = cross_validate(candidate, lambda r: (r["co"], r["omega"]), True)
         packing_out = cross_validate(candidate, lambda r: r["packing"], False)
         rows.append((name, len(p), bed_out, packing_out, shown(p)))

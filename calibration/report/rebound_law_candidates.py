@@ -26,7 +26,7 @@ from collections import defaultdict
 import numpy as np
 from scipy.optimize import least_squares
 
-from law_ranking import print_ranking, shared_by_packings  # beside this script
+from law_ranking import gaussian_deviance, print_ranking, shared_by_packings  # beside this script
 from results_io import load_impacts
 
 OMEGA0 = 0.01
@@ -119,9 +119,12 @@ def main():
     rebounds = int(pooled.n.sum())
     print(f"{rebounds} rebounds at {len(pooled.keys)} points, {len({(r['co'], r['omega']) for r in impacts})} beds, "
           f"{len({r['packing'] for r in impacts})} packings; left-out points with Fr >= 20 and two rebounds or more.\n")
-    print_ranking(CANDIDATES, impacts, lambda extra: fit(extra, pooled),
-                  lambda extra, fold_of, pooled_points: cross_validate(extra, impacts, fold_of, pooled_points), rebounds,
-                  "rebound")
+    def fit_all(extra):
+        p, squares = fit(extra, pooled)
+        return p, gaussian_deviance(squares, rebounds)
+
+    print_ranking(CANDIDATES, impacts, fit_all,
+                  lambda extra, fold_of, pooled_points: cross_validate(extra, impacts, fold_of, pooled_points), "rebound")
 
 
 if __name__ == "__main__":

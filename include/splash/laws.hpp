@@ -35,19 +35,32 @@ struct ReboundLaw {
   double e_floor = 0.0;      ///< in [0, 1]: the least mean e the bonds' loss leaves a rebound; 0: none
 };
 
+/// What the smooth onset's width is relative to (EjectaLaw::onset_scale).
+enum class OnsetScale : std::int32_t {
+  threshold = 0,               ///< the bed's threshold at the impact's angle: cohesion widens the onset as it raises it
+  cohesionless_threshold = 1,  ///< the cohesionless threshold at that angle, Fr_c0 (1 - e^2)^-gamma: cohesion moves the onset, not its width
+};
+
 /// Ejecta of a cohesionless bed, Eqs. 10-11: N_ej = N0(theta) (Fr - Fr_c0) above the threshold, zero below,
-/// with N0 = alpha (1 - e(theta)^2), the fraction of the impact energy left in the bed. Two optional
-/// terms (docs/theory.md, "Smooth onset and angle-dependent threshold"), both 0 in the paper's law:
+/// with N0 = alpha (1 - e(theta)^2), the fraction of the impact energy left in the bed. Optional terms
+/// (docs/theory.md, "Smooth onset and angle-dependent threshold"), all 0 in the paper's law:
 ///   - a smooth onset of width w: N_ej = N0 Fr_c w [s((Fr/Fr_c - 1)/w) - s(-1/w)], s(y) = ln(1 + e^y),
 ///     which is 0 at Fr = 0, tends to the line N0 (Fr - Fr_c) - N0 Fr_c w s(-1/w) far above Fr_c and to
-///     the hinge as w -> 0 (a DEM's N_ej(Fr) curves up into its line instead of breaking);
+///     the hinge as w -> 0 (a DEM's N_ej(Fr) curves up into its line instead of breaking); with
+///     OnsetScale::cohesionless_threshold, Fr_c w is w times the cohesionless threshold instead;
 ///   - a threshold that depends on the angle through the energy the bed takes: Fr_c is multiplied by
-///     (1 - e(theta)^2)^-gamma (gamma = 1/2: a threshold on (1 - e^2) Fr^2).
+///     (1 - e(theta)^2)^-gamma (gamma = 1/2: a threshold on (1 - e^2) Fr^2);
+///   - on a wet bed, whose cohesion raises Fr_c0 by the factor f (CohesionFactors::fr_c_factor), the
+///     bonds' part of the threshold, Fr_c0 (f - 1), scaled by (1 - e^2)^(kappa - gamma) instead of
+///     (1 - e^2)^-gamma: Fr_c = Fr_c0 [(1 - e^2)^-gamma + (f - 1) (1 - e^2)^(kappa - gamma)]. kappa > gamma:
+///     the bonds hold steep impacts (most of their energy into the bed) longer than grazing ones.
 struct EjectaLaw {
   double fr_c0 = 12.0;  ///< threshold Froude number of a dry bed (times (1 - e^2)^-gamma when gamma > 0)
   double alpha = 0.61;  ///< ejecta per unit Froude number per unit energy fraction
-  double onset_width = 0.0;               ///< w >= 0, relative to Fr_c; 0: the hinge of Eq. 10
+  double onset_width = 0.0;               ///< w >= 0, relative to onset_scale's threshold; 0: the hinge of Eq. 10
   double threshold_angle_exponent = 0.0;  ///< gamma >= 0; 0: a threshold that does not depend on the angle
+  double cohesive_threshold_angle_shift = 0.0;  ///< kappa, finite; 0: the bonds' part scales as the rest
+  OnsetScale onset_scale = OnsetScale::threshold;
 };
 
 /// The form of a cohesion law.
@@ -133,16 +146,30 @@ SPLASH_API double ejecta_slope_cohesionless(const EjectaLaw& law, double e);
 SPLASH_API double ejecta_mean_linear(double n0, double fr, double fr_c);
 
 /// Eq. 10 with the law's onset: the hinge of ejecta_mean_linear for onset_width = 0, else its smooth
-/// onset (EjectaLaw), in grains per impact. n0 >= 0 is the slope far above the threshold fr_c >= 0 (at
-/// the impact's angle), fr >= 0. Throws Error naming the argument for a negative or non-finite n0, Fr
+/// onset (EjectaLaw) with its width relative to fr_c whatever the onset_scale (ejecta_mean_on_bed
+/// applies it), in grains per impact. n0 >= 0 is the slope far above the threshold fr_c >= 0 (at the
+/// impact's angle), fr >= 0. Throws Error naming the argument for a negative or non-finite n0, Fr
 /// or Fr_c, or a law whose onset_width or threshold_angle_exponent is negative or non-finite.
 SPLASH_API double ejecta_mean(const EjectaLaw& law, double n0, double fr, double fr_c);
 
 /// The threshold at an impact of mean restitution e in [0, 1]: fr_c (1 - e^2)^-gamma (EjectaLaw);
-/// fr_c itself for gamma = 0, +infinity at e = 1 with gamma > 0 (no energy left in the bed). Throws
-/// Error naming the argument for e outside [0, 1], a negative or non-finite fr_c, or a law whose onset
-/// terms are negative or non-finite.
+/// fr_c itself for gamma = 0, +infinity at e = 1 with gamma > 0 (no energy left in the bed). The
+/// cohesionless threshold for fr_c = Fr_c0, and a wet bed's for fr_c = Fr_c0 f where kappa = 0 (else
+/// threshold_on_bed). Throws Error naming the argument for e outside [0, 1], a negative or non-finite
+/// fr_c, or a law whose onset terms are negative or non-finite.
 SPLASH_API double threshold_at_restitution(const EjectaLaw& law, double fr_c, double e);
+
+/// The threshold at an impact of mean restitution e in [0, 1] on a bed of cohesion factors `bed`
+/// (cohesion_factors): Fr_c0 [(1 - e^2)^-gamma + (f - 1) (1 - e^2)^(kappa - gamma)] (EjectaLaw), +infinity
+/// at e = 1 where either exponent is negative. Same errors as threshold_at_restitution, and for a
+/// fr_c_factor below 1 or non-finite.
+SPLASH_API double threshold_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e);
+
+/// The mean ejecta count of an impact of mean restitution e in [0, 1] (Eq. 8 at its angle) and
+/// Froude number fr >= 0 on a bed of cohesion factors `bed`: N0 = alpha (1 - e^2) n0_factor, the
+/// threshold of threshold_on_bed and the law's onset with its scale (EjectaLaw), in grains per impact.
+/// Same errors as threshold_on_bed, and for fr (check as ejecta_mean) or an n0_factor outside [0, 1].
+SPLASH_API double ejecta_mean_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e, double fr);
 
 /// Eq. 24 (= Eq. 30 with the paper's exponents): Co_c(Omega) = Co_c0 (Omega/Omega0)^(-delta_frc/beta_frc),
 /// the cohesion number above which Fr_c rises; +infinity at Omega = 0. With beta_frc = 0 (a threshold

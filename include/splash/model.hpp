@@ -172,8 +172,9 @@ class SPLASH_API Bed {
  public:
   double co() const noexcept { return co_; }
   double omega() const noexcept { return omega_; }
-  /// Threshold Froude number of this bed; a law whose threshold depends on the angle
-  /// (EjectaLaw::threshold_angle_exponent) multiplies it by (1 - e^2)^-gamma (EjectaMean::fr_c).
+  /// Threshold Froude number of this bed, Fr_c0 times its cohesion factor; a law whose threshold depends
+  /// on the angle (EjectaLaw::threshold_angle_exponent, cohesive_threshold_angle_shift) gives it at
+  /// e = 0, and EjectaMean::fr_c at the impact's angle.
   double fr_c() const noexcept { return fr_c_; }
   Regime regime() const noexcept { return factors_.cohesive ? Regime::cohesive : Regime::cohesionless; }
 

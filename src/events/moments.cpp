@@ -307,7 +307,7 @@ EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
   // Cut at the threshold at this angle, where a hinge has its kink, so that each piece is smooth and
   // Gauss-Legendre converges fast.
   const double e = detail::restitution(model_->data.rebound, detail::sin_impact_angle(theta));
-  const double fr_c = detail::threshold_at(model_->data.ejecta, fr_c_, e);
+  const double fr_c = detail::threshold_on_bed(model_->data.ejecta, factors_.fr_c_factor, e);
   const double x_c = fr_c > 0.0 && fr_c < HUGE_VAL ? x.x_of(fr_c) : -HUGE_VAL;
   Average average;
   for (const auto& [a, b] : {std::pair{x.lo, std::fmin(x_c, x.hi)}, std::pair{std::fmax(x_c, x.lo), x.hi}}) {
@@ -315,7 +315,7 @@ EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
     integrate(a, b, speed_panels, [&](double xi, double w) {
       const double f = x.fr_of(xi);
       // The tails of the speed distribution may leave the calibrated range: not an input error.
-      const double n_mean = detail::evaluate_ejecta(model_->data, factors_, fr_c_, f, theta).n_ej;
+      const double n_mean = detail::evaluate_ejecta(model_->data, factors_, f, theta).n_ej;
       average.add(impact_raw(model_->data, {chi_, bond_}, f, theta, n_mean), w * x.density(xi));
     });
   }

@@ -49,6 +49,7 @@ inline BandCoordinate band_coordinate(LawSet& laws, std::string_view name) {
       {"ejecta.alpha", &laws.ejecta.alpha},
       {"ejecta.onset_width", &laws.ejecta.onset_width},
       {"ejecta.threshold_angle_exponent", &laws.ejecta.threshold_angle_exponent},
+      {"ejecta.cohesive_threshold_angle_shift", &laws.ejecta.cohesive_threshold_angle_shift},
       {"cohesion.Co_c0", k ? &k->co_c0 : nullptr},
       {"cohesion.Co_c0_N0", k ? &k->co_c0_n0 : nullptr},
       {"cohesion.beta_Frc", k ? &k->beta_frc : nullptr},

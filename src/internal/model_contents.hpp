@@ -45,6 +45,7 @@ struct UncertaintyBand {
 inline bool needs_schema_v2(const ReboundLaw& rebound, const EjectaLaw& ejecta, const std::optional<CohesionLaw>& cohesion,
                             bool band) {
   return rebound.bond_energy != 0.0 || ejecta.onset_width != 0.0 || ejecta.threshold_angle_exponent != 0.0 ||
+         ejecta.cohesive_threshold_angle_shift != 0.0 || ejecta.onset_scale != OnsetScale::threshold ||
          (cohesion && cohesion->form == CohesionForm::smooth_power_laws) || band;
 }
 

@@ -58,19 +58,23 @@ inline double linear_ejecta(double n0, double fr, double fr_c) {
 }
 
 /// The paper's law: a hinge at a threshold that does not depend on the angle.
-inline bool is_hinge(const EjectaLaw& law) { return law.onset_width == 0.0 && law.threshold_angle_exponent == 0.0; }
+inline bool is_hinge(const EjectaLaw& law) {
+  return law.onset_width == 0.0 && law.threshold_angle_exponent == 0.0 && law.cohesive_threshold_angle_shift == 0.0;
+}
 
 /// ln(1 + e^y) without overflow, and without losing the small values far below 0.
 inline double softplus(double y) { return (y > 0.0 ? y : 0.0) + std::log1p(std::exp(-std::fabs(y))); }
 
-/// Eq. 10 with the law's onset (EjectaLaw): the hinge for a zero width or a zero threshold (nothing to
-/// smooth), else the smooth onset, exactly 0 at Fr = 0.
-inline double ejecta_with_onset(const EjectaLaw& law, double n0, double fr, double fr_c) {
+/// Eq. 10 with the law's onset (EjectaLaw) at the threshold fr_c, its width w times `reference` (fr_c
+/// itself, or the cohesionless threshold: onset_reference): the hinge for a zero width or a zero
+/// threshold (nothing to smooth), else the smooth onset, exactly 0 at Fr = 0.
+inline double ejecta_with_onset(const EjectaLaw& law, double n0, double fr, double fr_c, double reference) {
   const double w = law.onset_width;
-  if (!(w > 0.0) || !(fr_c > 0.0)) return linear_ejecta(n0, fr, fr_c);
+  if (!(w > 0.0) || !(fr_c > 0.0) || !(reference > 0.0)) return linear_ejecta(n0, fr, fr_c);
   if (!(fr_c < std::numeric_limits<double>::infinity())) return 0.0;  // no energy left in the bed
-  const double scale = w * fr_c;
-  return n0 * scale * (softplus((fr - fr_c) / scale) - softplus(-1.0 / w));
+  const double scale = w * reference;
+  const double at_zero = reference == fr_c ? -1.0 / w : -fr_c / scale;  // the first keeps the older law's bits
+  return n0 * scale * (softplus((fr - fr_c) / scale) - softplus(at_zero));
 }
 
 /// The threshold at an impact of mean restitution e: fr_c (1 - e^2)^-gamma, +infinity where the bed
@@ -79,6 +83,23 @@ inline double threshold_at(const EjectaLaw& law, double fr_c, double e) {
   if (law.threshold_angle_exponent == 0.0) return fr_c;
   const double fraction = 1.0 - e * e;
   return fraction > 0.0 ? fr_c * std::pow(fraction, -law.threshold_angle_exponent) : std::numeric_limits<double>::infinity();
+}
+
+/// The threshold at an impact of mean restitution e on a bed whose cohesion raises Fr_c0 by f:
+/// Fr_c0 [(1 - e^2)^-gamma + (f - 1) (1 - e^2)^(kappa - gamma)] (EjectaLaw); for kappa = 0 or a
+/// cohesionless bed, threshold_at(Fr_c0 f), to the bit.
+inline double threshold_on_bed(const EjectaLaw& law, double f, double e) {
+  const double kappa = law.cohesive_threshold_angle_shift;
+  if (kappa == 0.0 || !(f > 1.0)) return threshold_at(law, law.fr_c0 * f, e);
+  const double fraction = 1.0 - e * e;
+  if (!(fraction > 0.0)) return std::numeric_limits<double>::infinity();  // no energy left in the bed
+  const double gamma = law.threshold_angle_exponent;
+  return law.fr_c0 * (std::pow(fraction, -gamma) + (f - 1.0) * std::pow(fraction, kappa - gamma));
+}
+
+/// What the onset's width is relative to at an impact of restitution e whose threshold is fr_c.
+inline double onset_reference(const EjectaLaw& law, double fr_c, double e) {
+  return law.onset_scale == OnsetScale::cohesionless_threshold ? threshold_at(law, law.fr_c0, e) : fr_c;
 }
 
 /// N0's critical cohesion number at Omega0: its own where the law gives one, else the law's one break.

@@ -72,6 +72,22 @@ void check_onset_terms(const EjectaLaw& law) {
   if (!(law.threshold_angle_exponent >= 0.0 && law.threshold_angle_exponent <= 1e300)) {
     detail::throw_invalid("threshold_angle_exponent", -1, law.threshold_angle_exponent, "gamma must be finite and >= 0");
   }
+  if (!(std::fabs(law.cohesive_threshold_angle_shift) <= 1e300)) {
+    detail::throw_invalid("cohesive_threshold_angle_shift", -1, law.cohesive_threshold_angle_shift, "kappa must be finite");
+  }
+  if (law.onset_scale != OnsetScale::threshold && law.onset_scale != OnsetScale::cohesionless_threshold) {
+    detail::throw_invalid("onset_scale", -1, static_cast<double>(law.onset_scale), "not an OnsetScale");
+  }
+}
+
+void check_restitution(double e) {
+  if (!(e >= 0.0 && e <= 1.0)) detail::throw_invalid("e", -1, e, "a mean restitution coefficient must be in [0, 1]");
+}
+
+void check_threshold_factor(const CohesionFactors& bed) {
+  if (!(bed.fr_c_factor >= 1.0 && bed.fr_c_factor <= 1e300)) {
+    detail::throw_invalid("fr_c_factor", -1, bed.fr_c_factor, "a threshold's cohesion factor must be finite and >= 1");
+  }
 }
 }  // namespace
 
@@ -80,14 +96,32 @@ double ejecta_mean(const EjectaLaw& law, double n0, double fr, double fr_c) {
   if (!(n0 >= 0.0 && n0 <= 1e300)) detail::throw_invalid("n0", -1, n0, "the ejecta slope must be finite and >= 0");
   detail::check_froude(fr);
   detail::check_non_negative(fr_c, "Fr_c", "(a threshold Froude number)");
-  return detail::ejecta_with_onset(law, n0, fr, fr_c);
+  return detail::ejecta_with_onset(law, n0, fr, fr_c, fr_c);
 }
 
 double threshold_at_restitution(const EjectaLaw& law, double fr_c, double e) {
   check_onset_terms(law);
-  if (!(e >= 0.0 && e <= 1.0)) detail::throw_invalid("e", -1, e, "a mean restitution coefficient must be in [0, 1]");
+  check_restitution(e);
   detail::check_non_negative(fr_c, "Fr_c", "(a threshold Froude number)");
   return detail::threshold_at(law, fr_c, e);
+}
+
+double threshold_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e) {
+  check_onset_terms(law);
+  check_restitution(e);
+  check_threshold_factor(bed);
+  detail::check_non_negative(law.fr_c0, "Fr_c0", "(a threshold Froude number)");
+  return detail::threshold_on_bed(law, bed.fr_c_factor, e);
+}
+
+double ejecta_mean_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e, double fr) {
+  const double fr_c = threshold_on_bed(law, bed, e);
+  detail::check_froude(fr);
+  if (!(bed.n0_factor >= 0.0 && bed.n0_factor <= 1.0)) {
+    detail::throw_invalid("n0_factor", -1, bed.n0_factor, "a slope's cohesion factor must be in [0, 1]");
+  }
+  const double n0 = detail::slope_cohesionless(law, e) * bed.n0_factor;
+  return detail::ejecta_with_onset(law, n0, fr, fr_c, detail::onset_reference(law, fr_c, e));
 }
 
 double critical_cohesion_number(const CohesionLaw& law, double omega) {

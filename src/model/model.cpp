@@ -138,12 +138,12 @@ CohesionFactors checked_bed_factors(const Model::Impl& impl, double co, double o
 }
 
 /// One impact on a bed, after checking (Fr, theta) and applying the range policy.
-EjectaMean checked_ejecta(const Model::Impl& impl, const CohesionFactors& factors, double fr_c, double fr, double theta) {
+EjectaMean checked_ejecta(const Model::Impl& impl, const CohesionFactors& factors, double fr, double theta) {
   detail::check_froude(fr);
   detail::check_angle(theta);
   check_range(impl, Variable::fr, fr);
   check_range(impl, Variable::theta, theta);
-  return evaluate_ejecta(impl.data, factors, fr_c, fr, theta);
+  return evaluate_ejecta(impl.data, factors, fr, theta);
 }
 
 /// Cache of parsed built-in models: parsed on first use, then shared.
@@ -257,7 +257,7 @@ EjectaMean Model::ejecta(double fr, double theta, double co, double omega) const
   // The checks and formulas of bed() and Bed::ejecta(), without building a Bed (and copying the
   // model's shared pointer) for a single impact.
   const CohesionFactors f = checked_bed_factors(*impl_, co, omega);
-  return checked_ejecta(*impl_, f, impl_->data.ejecta.fr_c0 * f.fr_c_factor, fr, theta);
+  return checked_ejecta(*impl_, f, fr, theta);
 }
 
 void Model::ejecta(std::size_t n, const double* fr, const double* theta, const double* co, const double* omega,
@@ -274,7 +274,7 @@ void Model::ejecta(std::size_t n, const double* fr, const double* theta, const d
     check_range(impl, Variable::co, co[i], index);
     check_range(impl, Variable::omega, omega[i], index);
     const CohesionFactors f = bed_factors(impl, co[i], omega[i]);
-    n_ej[i] = evaluate_ejecta(impl.data, f, impl.data.ejecta.fr_c0 * f.fr_c_factor, fr[i], theta[i]).n_ej;
+    n_ej[i] = evaluate_ejecta(impl.data, f, fr[i], theta[i]).n_ej;
   }
 }
 
@@ -318,7 +318,7 @@ void Bed::rebound(std::size_t n, const double* fr, const double* theta, double* 
   }
 }
 
-EjectaMean Bed::ejecta(double fr, double theta) const { return checked_ejecta(*model_, factors_, fr_c_, fr, theta); }
+EjectaMean Bed::ejecta(double fr, double theta) const { return checked_ejecta(*model_, factors_, fr, theta); }
 
 void Bed::ejecta(std::size_t n, const double* fr, const double* theta, double* n_ej) const {
   const Model::Impl& impl = *model_;
@@ -338,7 +338,7 @@ void Bed::ejecta(std::size_t n, const double* fr, const double* theta, double* n
   // A smooth onset or an angle-dependent threshold takes logarithms and powers that libm computes a
   // call at a time: the vectorised pass above gave the validity and range flags, and this one the counts.
   if (!detail::is_hinge(impl.data.ejecta)) {
-    for (std::size_t i = 0; i < n; ++i) n_ej[i] = evaluate_ejecta(impl.data, factors_, fr_c_, fr[i], theta[i]).n_ej;
+    for (std::size_t i = 0; i < n; ++i) n_ej[i] = evaluate_ejecta(impl.data, factors_, fr[i], theta[i]).n_ej;
   }
 }
 

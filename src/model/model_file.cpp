@@ -131,7 +131,22 @@ EjectaLaw read_ejecta(ModelReader& root, int schema) {
     require_v2(reader, schema, key);
     law.*field = reader.number(key, [](double x) { return x >= 0.0 && x <= 100.0; }, "in [0, 100]");
   }
-  reader.reject_unknown({"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent"});
+  if (reader.find("cohesive_threshold_angle_shift")) {
+    require_v2(reader, schema, "cohesive_threshold_angle_shift");
+    law.cohesive_threshold_angle_shift =
+        reader.number("cohesive_threshold_angle_shift", [](double x) { return x >= -100.0 && x <= 100.0; }, "in [-100, 100]");
+  }
+  if (reader.find("onset_scale")) {
+    require_v2(reader, schema, "onset_scale");
+    const std::string scale = reader.string("onset_scale");
+    if (scale == "cohesionless_threshold") {
+      law.onset_scale = OnsetScale::cohesionless_threshold;
+    } else if (scale != "threshold") {
+      reader.fail(reader.find("onset_scale"), "onset_scale",
+                  "unknown onset scale \"" + scale + "\" (expected threshold or cohesionless_threshold)");
+    }
+  }
+  reader.reject_unknown({"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent", "cohesive_threshold_angle_shift", "onset_scale"});
   return law;
 }
 
@@ -396,7 +411,7 @@ std::vector<std::pair<std::string, double>> read_uncertainties(ModelReader& root
   };
   const Section sections[] = {
       {"rebound", {"A", "B", "A_z", "B_z", "bond_energy", "e_floor"}},
-      {"ejecta", {"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent"}},
+      {"ejecta", {"Fr_c0", "alpha", "onset_width", "threshold_angle_exponent", "cohesive_threshold_angle_shift"}},
       {"cohesion", {"Co_c0", "Co_c0_N0", "Omega0", "beta_Frc", "beta_N0", "delta_Frc", "delta_N0"}},
   };
   for (const Section& section : sections) {
@@ -458,6 +473,11 @@ ModelData parse_model(std::string_view text, const std::string& origin) {
     const toml::node* c = root_table["rebound"]["bond_energy"].node();
     throw ModelFileError(origin, c ? line_of(*c) : 0, "rebound.bond_energy",
                          "a bond energy needs a [cohesion] table (its Omega0 sets the bond covariate)");
+  }
+  if (data.ejecta.cohesive_threshold_angle_shift != 0.0 && !data.cohesion) {
+    const toml::node* c = root_table["ejecta"]["cohesive_threshold_angle_shift"].node();
+    throw ModelFileError(origin, c ? line_of(*c) : 0, "ejecta.cohesive_threshold_angle_shift",
+                         "the bonds' part of the threshold needs a [cohesion] table (without one there is none)");
   }
   read_distributions(root, data);
   if (const EventLaws* laws = data.event_laws()) {

@@ -45,22 +45,21 @@ struct ModelData : ModelContents {
 /// Parses and validates model text (TOML, schema splash-model/1). Throws ModelFileError.
 ModelData parse_model(std::string_view text, const std::string& origin);
 
-/// Ejecta of one impact once the bed's factors and threshold `fr_c` are known (validated inputs, no
-/// range policy): the threshold at the impact's angle, the slope and the law's onset.
+/// Ejecta of one impact once the bed's factors are known (validated inputs, no range policy): the
+/// threshold at the impact's angle, the slope and the law's onset.
 inline EjectaMean evaluate_ejecta(const ReboundLaw& rebound, const EjectaLaw& ejecta, const CohesionFactors& factors,
-                                  double fr_c, double fr, double theta) {
+                                  double fr, double theta) {
   const double e = restitution(rebound, sin_impact_angle(theta));
   EjectaMean out;
-  out.fr_c = threshold_at(ejecta, fr_c, e);
+  out.fr_c = threshold_on_bed(ejecta, factors.fr_c_factor, e);
   out.n0 = slope_cohesionless(ejecta, e) * factors.n0_factor;
-  out.n_ej = ejecta_with_onset(ejecta, out.n0, fr, out.fr_c);
+  out.n_ej = ejecta_with_onset(ejecta, out.n0, fr, out.fr_c, onset_reference(ejecta, out.fr_c, e));
   out.fr_star = fr * factors.n0_factor;
   out.regime = factors.cohesive ? Regime::cohesive : Regime::cohesionless;
   return out;
 }
-inline EjectaMean evaluate_ejecta(const ModelData& data, const CohesionFactors& factors, double fr_c, double fr,
-                                  double theta) {
-  return evaluate_ejecta(data.rebound, data.ejecta, factors, fr_c, fr, theta);
+inline EjectaMean evaluate_ejecta(const ModelData& data, const CohesionFactors& factors, double fr, double theta) {
+  return evaluate_ejecta(data.rebound, data.ejecta, factors, fr, theta);
 }
 
 /// Which calibrated-range warnings a model has already printed (one per variable).

@@ -81,6 +81,8 @@ toml::table ejecta_table(const EjectaLaw& e) {
   toml::table t{{"Fr_c0", e.fr_c0}, {"alpha", e.alpha}};
   if (e.onset_width != 0.0) t.insert("onset_width", e.onset_width);
   if (e.threshold_angle_exponent != 0.0) t.insert("threshold_angle_exponent", e.threshold_angle_exponent);
+  if (e.cohesive_threshold_angle_shift != 0.0) t.insert("cohesive_threshold_angle_shift", e.cohesive_threshold_angle_shift);
+  if (e.onset_scale == OnsetScale::cohesionless_threshold) t.insert("onset_scale", "cohesionless_threshold");
   return t;
 }
 

@@ -19,7 +19,7 @@ using Means = std::array<double, 3>;  // N_ej, e, e_z
 
 Means means_of(const detail::LawSet& laws, double fr, double theta, double co, double omega) {
   const CohesionFactors f = laws.cohesion ? detail::cohesion(*laws.cohesion, co, omega) : CohesionFactors{};
-  const EjectaMean ej = detail::evaluate_ejecta(laws.rebound, laws.ejecta, f, laws.ejecta.fr_c0 * f.fr_c_factor, fr, theta);
+  const EjectaMean ej = detail::evaluate_ejecta(laws.rebound, laws.ejecta, f, fr, theta);
   const double s = detail::sin_impact_angle(theta);
   const double x = laws.cohesion ? detail::bond_covariate(co, omega, laws.cohesion->omega0) : 0.0;
   return {ej.n_ej, detail::restitution_bonded(laws.rebound, s, fr, x), detail::vertical_restitution_bonded(laws.rebound, s, fr, x)};

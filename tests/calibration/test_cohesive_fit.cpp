@@ -47,8 +47,7 @@ std::vector<results::ImpactRecord> synthetic(const Truth& t, std::uint64_t seed,
         // The rebound on the bed (less the bonds' energy where the truth has one); the ejecta law keeps Eq. 8's e.
         const double e_bed = splash::restitution_on_bed(t.rebound, theta * pi / 180.0, fr, x);
         const double e_z_bed = splash::vertical_restitution_on_bed(t.rebound, theta * pi / 180.0, fr, x);
-        const double fr_c = splash::threshold_at_restitution(t.ejecta, t.ejecta.fr_c0 * f.fr_c_factor, e);
-        const double mean = splash::ejecta_mean(t.ejecta, t.ejecta.alpha * (1 - e * e) * f.n0_factor, fr, fr_c);
+        const double mean = splash::ejecta_mean_on_bed(t.ejecta, f, e, fr);
         std::poisson_distribution<int> count(mean > 0.0 ? mean : 1e-12);
         for (int r = 0; r < 30; ++r) {
           results::ImpactRecord rec;
@@ -123,17 +122,19 @@ TEST(CohesiveFit, RecoversSeparateBreaksOfThresholdAndSlope) {
 }
 
 TEST(CohesiveFit, RecoversTheSmoothLaw) {
-  // Counts drawn from the smooth law (docs/theory.md: onset w = 0.5, gamma = 1, the smooth power laws
-  // with the DEM's two breaks far apart) on the paper's beds with Fr from 10 up, where the onset
-  // shows: N0's law, the onset and gamma within three of their errors (the larger of the fit's and
-  // the bootstrap's).
+  // Counts drawn from the smooth law (docs/theory.md: onset w = 0.5 of the cohesionless threshold,
+  // gamma = 1, the bonds' part of the threshold shifted by kappa = 1.5, the smooth power laws with the
+  // DEM's two breaks far apart) on the paper's beds with Fr from 10 up, where the onset shows: N0's
+  // law, the onset, gamma and kappa within three of their errors (the larger of the fit's and the
+  // bootstrap's).
   Truth t;
-  t.ejecta = {16.0, 0.7, 0.5, 1.0};
+  t.ejecta = {16.0, 0.7, 0.5, 1.0, 1.5, splash::OnsetScale::cohesionless_threshold};
   t.cohesion = {300.0, 0.01, 0.15, 0.9, 0.05, 0.35, 15.0, splash::CohesionForm::smooth_power_laws};
   const fit::CohesiveFit f = fit::fit_cohesive(synthetic(t, 31, {10.0, 15.0, 20.0, 30.0, 40.0, 60.0, 80.0, 120.0}), 20);
   EXPECT_EQ(f.law, fit::WetLaw::smooth);
   const std::pair<const fit::Estimate*, double> checks[] = {{&f.alpha, 0.7},     {&f.onset_width, 0.5}, {&f.gamma, 1.0},
-                                                            {&f.co_c0_n0, 15.0}, {&f.beta_n0, 0.9},     {&f.delta_n0, 0.35}};
+                                                            {&f.kappa, 1.5},     {&f.co_c0_n0, 15.0},   {&f.beta_n0, 0.9},
+                                                            {&f.delta_n0, 0.35}};
   for (const auto& [est, truth] : checks) {
     EXPECT_GT(est->uncertainty(), 0.0);
     EXPECT_LT(z_of(*est, truth), 3.0) << est->value << " +- " << est->uncertainty() << " against " << truth;
@@ -205,21 +206,22 @@ TEST(CohesiveFit, ADryOnlyCampaignKeepsThePapersCohesionLaw) {
 
 /// The fitted law's N_ej at an impact, evaluated by the runtime's public law functions.
 double n_ej_of(const fit::CohesiveFit& f, double co, double omega, double theta_deg, double fr) {
-  const splash::EjectaLaw ejecta{f.fr_c0.value, f.alpha.value, f.onset_width.value, f.gamma.value};
+  const bool smooth = f.law == fit::WetLaw::smooth;
+  const splash::EjectaLaw ejecta{f.fr_c0.value, f.alpha.value, f.onset_width.value, f.gamma.value, f.kappa.value,
+                                 smooth ? splash::OnsetScale::cohesionless_threshold : splash::OnsetScale::threshold};
   splash::CohesionLaw cohesion{f.co_c0.value, f.omega0, f.beta_frc.value, f.beta_n0.value, f.delta_frc.value,
                                f.delta_n0.value, f.co_c0_n0.value};
-  if (f.law == fit::WetLaw::smooth) cohesion.form = splash::CohesionForm::smooth_power_laws;
-  const auto factors = splash::cohesion_factors(cohesion, co, omega);
+  if (smooth) cohesion.form = splash::CohesionForm::smooth_power_laws;
   const double e = f.A.value - f.B.value * std::sin(theta_deg * pi / 180.0);
-  const double fr_c = splash::threshold_at_restitution(ejecta, ejecta.fr_c0 * factors.fr_c_factor, e);
-  return splash::ejecta_mean(ejecta, f.alpha.value * (1.0 - e * e) * factors.n0_factor, fr, fr_c);
+  return splash::ejecta_mean_on_bed(ejecta, splash::cohesion_factors(cohesion, co, omega), e, fr);
 }
 
 TEST(CohesiveFit, CombinedLawOfTheDemDoesNotDependOnTheBootstrap) {
   // On seed 1's Sec. IV campaigns the combined law's least squares has several minima; started only
   // from the series' fits, whose weights include bootstrap errors, it found Fr_c0 = 23.6 without a
   // bootstrap and 15.6 with 200 refits. The fit now starts from several points and keeps the lowest:
-  // the same law with and without the bootstrap, its N_ej equal at every point of the campaigns. (Not
+  // the same law with and without the bootstrap (to the solver's tolerance, 1e-4 relative against the
+  // 0.5 between the minima), its N_ej equal at every point of the campaigns. (Not
   // every parameter: on these beds the smooth law's threshold break lies beyond Co = 1000, along a
   // valley where only Fr_c0 Co_c0^-beta is fixed, and Co_c0 ends wherever the steps stop, at 1.5e7.)
   std::vector<results::ImpactRecord> records;
@@ -232,13 +234,13 @@ TEST(CohesiveFit, CombinedLawOfTheDemDoesNotDependOnTheBootstrap) {
     const fit::CohesiveFit plain = fit::fit_cohesive(records, 0, 1, law), bootstrapped = fit::fit_cohesive(records, 20, 1, law);
     EXPECT_EQ(bootstrapped.bootstrap_samples, 20);
     for (auto member : {&fit::CohesiveFit::fr_c0, &fit::CohesiveFit::alpha, &fit::CohesiveFit::onset_width,
-                        &fit::CohesiveFit::gamma, &fit::CohesiveFit::bond_energy}) {
-      EXPECT_NEAR((bootstrapped.*member).value, (plain.*member).value, 1e-6 * (1.0 + std::fabs((plain.*member).value)))
+                        &fit::CohesiveFit::gamma, &fit::CohesiveFit::kappa, &fit::CohesiveFit::bond_energy}) {
+      EXPECT_NEAR((bootstrapped.*member).value, (plain.*member).value, 1e-4 * (1.0 + std::fabs((plain.*member).value)))
           << fit::wet_law_name(law);
     }
     for (const auto& r : records) {
       const double a = n_ej_of(plain, r.co, r.omega, r.theta_deg, r.fr), b = n_ej_of(bootstrapped, r.co, r.omega, r.theta_deg, r.fr);
-      ASSERT_NEAR(a, b, 1e-6 * (1.0 + a)) << fit::wet_law_name(law) << " at Co " << r.co << ", Omega " << r.omega << ", Fr " << r.fr;
+      ASSERT_NEAR(a, b, 1e-4 * (1.0 + a)) << fit::wet_law_name(law) << " at Co " << r.co << ", Omega " << r.omega << ", Fr " << r.fr;
     }
   }
 }

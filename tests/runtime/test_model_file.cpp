@@ -198,7 +198,7 @@ TEST(ModelFile, SchemaTwoTermsNeedSchemaTwo) {
 TEST(ModelFile, UnknownKeyIsRefusedNotIgnored) {
   const std::string err = load_error(edited("alpha = 0.5", "alpha = 0.5\nalfa = 0.6"));
   EXPECT_EQ(err, "models/test.toml:23: ejecta.alfa: unknown key (expected one of: Fr_c0, alpha, onset_width, "
-                 "threshold_angle_exponent)");
+                 "threshold_angle_exponent, cohesive_threshold_angle_shift, onset_scale)");
   EXPECT_NE(load_error(edited("[uncertainty.ejecta]\nalpha", "[uncertainty.ejecta]\nbeta")).find("uncertainty.ejecta.beta"),
             std::string::npos);
 }

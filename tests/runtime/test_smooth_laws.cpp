@@ -78,6 +78,71 @@ TEST(AngleThreshold, AThresholdOnTheEnergyTheBedTakes) {
   EXPECT_TRUE(std::isinf(splash::threshold_at_restitution(law, 15.0, 1.0)));
 }
 
+TEST(BondsThreshold, ItsOwnAngleExponentAndAnOnsetThatCohesionDoesNotWiden) {
+  // EjectaLaw: Fr_c = Fr_c0 [(1 - e^2)^-gamma + (f - 1) (1 - e^2)^(kappa - gamma)], computed here by
+  // hand at Fr_c0 = 10, gamma = 1, kappa = 2.5 on a bed of f = 4.
+  splash::EjectaLaw law = onset(0.5, 1.0);
+  law.fr_c0 = 10.0;
+  law.cohesive_threshold_angle_shift = 2.5;
+  splash::CohesionFactors bed;
+  bed.fr_c_factor = 4.0;
+  bed.n0_factor = 0.3;
+  for (double e : {0.3, 0.6, 0.8}) {
+    const double energy = 1.0 - e * e;
+    EXPECT_NEAR(splash::threshold_on_bed(law, bed, e), 10.0 * (1.0 / energy + 3.0 * std::pow(energy, 1.5)), 1e-12) << e;
+  }
+  // kappa > gamma: the bonds' part rises as impacts steepen (e falls), so on this bed the threshold of
+  // a steep impact (e = 0.3) lies above a grazing one's (e = 0.8), unlike the cohesionless threshold.
+  EXPECT_GT(splash::threshold_on_bed(law, bed, 0.3), splash::threshold_on_bed(law, bed, 0.8));
+  EXPECT_LT(splash::threshold_at_restitution(law, 10.0, 0.3), splash::threshold_at_restitution(law, 10.0, 0.8));
+  // kappa = 0 or a cohesionless bed: Fr_c0 f (1 - e^2)^-gamma, to the bit.
+  splash::EjectaLaw plain = law;
+  plain.cohesive_threshold_angle_shift = 0.0;
+  EXPECT_EQ(splash::threshold_on_bed(plain, bed, 0.6), splash::threshold_at_restitution(plain, 40.0, 0.6));
+  EXPECT_EQ(splash::threshold_on_bed(law, splash::CohesionFactors{}, 0.6), splash::threshold_at_restitution(law, 10.0, 0.6));
+
+  // The onset: N0 s [softplus((Fr - Fr_c) / s) - softplus(-Fr_c / s)], s = w times the threshold, or
+  // times the cohesionless threshold Fr_c0 (1 - e^2)^-gamma (OnsetScale::cohesionless_threshold).
+  const double e = 0.6, energy = 1.0 - e * e, fr_c = splash::threshold_on_bed(law, bed, e), n0 = 0.7 * energy * 0.3;
+  law.alpha = 0.7;
+  for (const auto scale : {splash::OnsetScale::threshold, splash::OnsetScale::cohesionless_threshold}) {
+    law.onset_scale = scale;
+    const double s = 0.5 * (scale == splash::OnsetScale::threshold ? fr_c : 10.0 / energy);
+    for (double fr : {5.0, 30.0, 60.0, 90.0}) {
+      const double expected = n0 * s * (softplus((fr - fr_c) / s) - softplus(-fr_c / s));
+      EXPECT_NEAR(splash::ejecta_mean_on_bed(law, bed, e, fr), expected, 1e-12 * (1.0 + expected)) << fr;
+    }
+  }
+  // Half-way to the threshold of a bed f = 10 times the cohesionless one, the onset as wide as the
+  // threshold still ejects a grain and more where one as wide as the cohesionless threshold has none.
+  bed.fr_c_factor = 10.0;
+  plain.alpha = 0.7;
+  plain.onset_scale = splash::OnsetScale::threshold;
+  const double half = 0.5 * splash::threshold_on_bed(plain, bed, e);
+  EXPECT_GT(splash::ejecta_mean_on_bed(plain, {10.0, 1.0, true}, e, half), 1.0);
+  plain.onset_scale = splash::OnsetScale::cohesionless_threshold;
+  EXPECT_LT(splash::ejecta_mean_on_bed(plain, {10.0, 1.0, true}, e, half), 1e-3);
+}
+
+TEST(BondsThreshold, BadTermsNameTheArgument) {
+  splash::EjectaLaw law = onset(0.5, 1.0);
+  const auto message = [](auto call) {
+    try {
+      call();
+    } catch (const splash::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  law.cohesive_threshold_angle_shift = std::nan("");
+  EXPECT_NE(message([&] { splash::threshold_on_bed(law, {}, 0.5); }).find("cohesive_threshold_angle_shift"), std::string::npos);
+  law.cohesive_threshold_angle_shift = 1.0;
+  EXPECT_NE(message([&] { splash::threshold_on_bed(law, {0.5, 1.0, true}, 0.5); }).find("fr_c_factor"), std::string::npos);
+  EXPECT_NE(message([&] { splash::ejecta_mean_on_bed(law, {2.0, 1.5, true}, 0.5, 30.0); }).find("n0_factor"), std::string::npos);
+  law.onset_scale = static_cast<splash::OnsetScale>(7);
+  EXPECT_NE(message([&] { splash::ejecta_mean_on_bed(law, {}, 0.5, 30.0); }).find("onset_scale"), std::string::npos);
+}
+
 splash::CohesionLaw smooth_cohesion() {
   splash::CohesionLaw law;
   law.form = splash::CohesionForm::smooth_power_laws;
@@ -129,6 +194,55 @@ TEST(SchemaTwoModel, EveryPathGivesTheLawsOfLawsHpp) {
   }
   // The threshold falls as impacts steepen (e falls, the bed takes more energy): lower at 60 deg than 10.
   EXPECT_LT(bed.ejecta(40.0, radians(60)).fr_c, bed.ejecta(40.0, radians(10)).fr_c);
+}
+
+/// The schema-2 model with the bonds' threshold angle shift and the onset of the cohesionless width.
+std::string bonds_threshold_model() {
+  std::string text = schema_two_model();
+  const std::string key = "threshold_angle_exponent = 1.0\n";
+  return text.replace(text.find(key), key.size(), key + "cohesive_threshold_angle_shift = 2.5\nonset_scale = \"cohesionless_threshold\"\n");
+}
+
+TEST(SchemaTwoModel, TheBondsThresholdTermsGiveTheLawsOfLawsHppOnEveryPath) {
+  const auto model = splash::Model::from_toml(bonds_threshold_model(), "bonds.toml");
+  EXPECT_EQ(model.ejecta_law().cohesive_threshold_angle_shift, 2.5);
+  EXPECT_EQ(model.ejecta_law().onset_scale, splash::OnsetScale::cohesionless_threshold);
+  const splash::Bed bed = model.bed(300.0, 0.01);
+  const std::vector<double> fr{12.0, 20.0, 35.0, 60.0, 110.0}, theta{radians(10), radians(25), radians(40), radians(55), radians(60)};
+  std::vector<double> batched(fr.size());
+  bed.ejecta(fr.size(), fr.data(), theta.data(), batched.data());
+  const splash::CohesionFactors f = splash::cohesion_factors(smooth_cohesion(), 300.0, 0.01);
+  for (std::size_t i = 0; i < fr.size(); ++i) {
+    const double e = splash::restitution_mean(model.rebound_law(), theta[i]);
+    const double expected = splash::ejecta_mean_on_bed(model.ejecta_law(), f, e, fr[i]);
+    const splash::EjectaMean one = bed.ejecta(fr[i], theta[i]);
+    EXPECT_DOUBLE_EQ(one.n_ej, expected) << i;
+    EXPECT_DOUBLE_EQ(one.fr_c, splash::threshold_on_bed(model.ejecta_law(), f, e)) << i;
+    EXPECT_DOUBLE_EQ(batched[i], expected) << i;
+    EXPECT_DOUBLE_EQ(model.ejecta(fr[i], theta[i], 300.0, 0.01).n_ej, expected) << i;
+  }
+}
+
+TEST(SchemaTwoModel, TheBondsThresholdTermsAreCheckedWhereTheFileGivesThem) {
+  const auto error_of = [](const std::string& text) {
+    try {
+      splash::Model::from_toml(text, "bad.toml");
+    } catch (const splash::ModelFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto edited = [](std::string text, const std::string& from, const std::string& to) {
+    return text.replace(text.find(from), from.size(), to);
+  };
+  const std::string good = bonds_threshold_model();
+  EXPECT_NE(error_of(edited(good, "\"cohesionless_threshold\"", "\"dry\"")).find("unknown onset scale \"dry\""), std::string::npos);
+  EXPECT_NE(error_of(edited(good, "shift = 2.5", "shift = 200.0")).find("in [-100, 100]"), std::string::npos);
+  const std::string dry = good.substr(0, good.find("[cohesion]")) + good.substr(good.find("[range]"));
+  EXPECT_NE(error_of(dry).find("ejecta.cohesive_threshold_angle_shift: the bonds' part of the threshold needs a [cohesion] table"),
+            std::string::npos)
+      << error_of(dry);
+  EXPECT_NE(error_of(edited(good, "splash-model/2", "splash-model/1")).find("needs schema"), std::string::npos);
 }
 
 }  // namespace
