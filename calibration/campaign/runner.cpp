@@ -211,6 +211,7 @@ results::RunManifest describe_run(const CampaignSpec& spec) {
   run.rise = spec.measure.rise;
   run.reference = spec.measure.reference == protocol::EjectionReference::surface ? "surface" : "grain";
   run.active_depth = spec.measure.active_depth;
+  run.absorbing_boundary = spec.measure.absorbing_boundary;
   run.box_width = spec.packing.width;
   run.fill_height = spec.packing.fill_height;
   run.min_diameter = spec.packing.min_diameter;

@@ -297,7 +297,16 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
     } else if (reference != "grain") {
       r.fail(r.find("reference"), "reference", "expected \"grain\" (its own height) or \"surface\" (the bed surface)");
     }
-    r.reject_unknown({"rise", "max_time", "end_early", "check_every", "margin", "reference", "active_depth"});
+    const std::string boundary = string_or(r, "active_boundary", "rigid");
+    if (boundary == "absorbing") {
+      m.absorbing_boundary = true;
+    } else if (boundary != "rigid") {
+      r.fail(r.find("active_boundary"), "active_boundary", "expected \"rigid\" or \"absorbing\"");
+    }
+    if (m.absorbing_boundary && !(m.active_depth > 0.0)) {
+      r.fail(r.find("active_boundary"), "active_boundary", "needs active_depth > 0 (without a held layer there is no boundary)");
+    }
+    r.reject_unknown({"rise", "max_time", "end_early", "check_every", "margin", "reference", "active_depth", "active_boundary"});
   }
   {
     Reader r(path, table_or_empty(root, "output"), "output");

@@ -104,7 +104,14 @@ void World::set_velocity(std::size_t i, double vx, double vz, double w) {
 void World::hold(std::size_t i) {
   vx_[i] = vz_[i] = w_[i] = 0.0;
   inv_mass_[i] = inv_inertia_[i] = gravity_[i] = 0.0;
+  held_.resize(size(), 0);
+  held_[i] = 1;
   rebuild_needed_ = true;  // its pairs with other held grains go, its dashpots see a wall
+}
+
+void World::set_held_contacts_absorb(bool absorb) {
+  held_absorb_ = absorb;
+  rebuild_needed_ = true;  // the dashpots are set at a rebuild
 }
 
 void World::set_capillary(double surface_tension, double bridge_volume) {
@@ -227,8 +234,10 @@ void World::rebuild() {
                                                : mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
     const double di = 2.0 * radius_[i], dj = 2.0 * radius_[j];
     const double d_star = 2.0 * di * dj / (di + dj);
-    row_.push_back({static_cast<std::int32_t>(j), sum_r, pair_damping(zeta_, m_eff, params_.k_n), pi * d_star * gamma_s,
-                    d_star, params_.max_overlap * std::min(di, dj)});
+    const bool absorbing = held_absorb_ && ((i < held_.size() && held_[i]) || (j < held_.size() && held_[j]));
+    const double gamma_n = absorbing ? std::sqrt(params_.k_n * m_eff) : pair_damping(zeta_, m_eff, params_.k_n);
+    row_.push_back({static_cast<std::int32_t>(j), sum_r, gamma_n, pi * d_star * gamma_s, d_star,
+                    params_.max_overlap * std::min(di, dj)});
   };
   for (std::size_t i = 0; i < n; ++i) {
     list_.start[i] = static_cast<std::int32_t>(list_.size());

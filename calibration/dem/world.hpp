@@ -65,6 +65,11 @@ class World {
   /// stops and becomes a wall (infinite mass, no gravity) that grains still touch; pairs of two held
   /// grains leave the neighbour list at the next step. It cannot be released.
   void hold(std::size_t i);
+  /// Whether a mobile grain's contact with a held grain absorbs (a dashpot of sqrt(k_n m), the
+  /// impedance of a chain of such grains, instead of the pair's own: what arrives at the held layer
+  /// is damped out instead of reflected) or keeps the pair's dashpot (false, the default: a held
+  /// grain is then a rigid wall). Walls given as fixed grains keep their dashpots either way.
+  void set_held_contacts_absorb(bool absorb);
 
   /// Capillary cohesion: bridges pull with pi d* Gamma (Eqs. 3-5). With bridges forming enabled, a
   /// bridge forms at every contact (at once for every current contact: the paper's cohesion
@@ -142,6 +147,8 @@ class World {
   double zeta_ = 0.0;
   double rupture_ = 0.0;
   bool bridges_forming_ = false;
+  bool held_absorb_ = false;
+  std::vector<std::uint8_t> held_;  ///< 1 for a grain held by hold()
   std::int64_t steps_ = 0;
   std::int64_t rebuilds_ = 0;
   bool rebuild_needed_ = true;

@@ -151,7 +151,10 @@ bool ImpactObserver::observe_frame(double t) {
 results::ImpactOutcome run_impact(const dem::World& bed, const ImpactSpec& spec, const MeasureSpec& m) {
   dem::World world = start_impact(bed, spec);
   ImpactObserver observer(world, spec, m);  // before holding: it takes the box from the walls
-  if (m.active_depth > 0.0) hold_deep_bed(world, m.active_depth);
+  if (m.active_depth > 0.0) {
+    hold_deep_bed(world, m.active_depth);
+    world.set_held_contacts_absorb(m.absorbing_boundary);
+  }
   const double t_start = world.time();
   const auto steps_max = static_cast<std::int64_t>(std::ceil(m.max_time / world.parameters().dt));
   for (std::int64_t done = 0; done < steps_max;) {

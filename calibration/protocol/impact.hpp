@@ -39,6 +39,9 @@ struct MeasureSpec {
   /// bed's top (World::hold) for the impact, so that the deep bed costs no pair forces; 0, the whole
   /// bed moves. docs/calibration.md gives what it changes.
   double active_depth = 0.0;
+  /// What the held layer does to what reaches it: false, a rigid wall (reflects); true, its contacts
+  /// absorb (World::set_held_contacts_absorb).
+  bool absorbing_boundary = false;
 };
 
 /// Shoots the impactor onto a copy of `bed` (a relaxed packing, at rest) and measures the outcome.

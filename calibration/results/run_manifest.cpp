@@ -57,6 +57,7 @@ void write_manifest(const std::string& folder, const RunManifest& run) {
                    {"seed", seed_entry(run.seed)}};
   toml::table measurement{{"rise", run.rise}, {"reference", run.reference}};
   if (run.active_depth > 0.0) measurement.insert("active_depth", run.active_depth);  // absent: the whole bed moved
+  if (run.absorbing_boundary) measurement.insert("active_boundary", "absorbing");     // absent: rigid
   root.insert("measurement", std::move(measurement));
   root.insert("packing", toml::table{{"box_width", run.box_width},
                                      {"fill_height", run.fill_height},
@@ -114,7 +115,14 @@ RunManifest read_manifest(const std::string& folder) {
     if (const toml::node* depth = m.find("active_depth")) {
       run.active_depth = m.check_number(*depth, "active_depth", non_negative, ">= 0 (d)");
     }
-    m.reject_unknown({"rise", "reference", "active_depth"});
+    if (m.find("active_boundary")) {
+      const std::string boundary = m.string("active_boundary");
+      if (boundary != "absorbing" && boundary != "rigid") {
+        m.fail(m.find("active_boundary"), "active_boundary", "expected \"rigid\" or \"absorbing\"");
+      }
+      run.absorbing_boundary = boundary == "absorbing";
+    }
+    m.reject_unknown({"rise", "reference", "active_depth", "active_boundary"});
   }
   {
     Reader p(path, *root.subtable("packing", true), "packing");

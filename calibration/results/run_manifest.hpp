@@ -32,6 +32,7 @@ struct RunManifest {
   double rise = 1.0;               ///< an ejectum's centre rose more than this above its reference, d
   std::string reference;           ///< "surface" or "grain" (PHYSICS.md, "Ejected grain")
   double active_depth = 0.0;       ///< bed grains deeper than this were held during each impact, d; 0: none
+  bool absorbing_boundary = false; ///< the held layer's contacts absorbed (MeasureSpec::absorbing_boundary)
   // The packing as poured.
   double box_width = 0.0, fill_height = 0.0;     ///< d
   double min_diameter = 0.0, max_diameter = 0.0; ///< bed grains, d

@@ -83,6 +83,10 @@ TEST(CampaignFile, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(edit("repeats = 3", "repeats = 0")), "c.toml:10: impacts.repeats: must be >= 1");
   EXPECT_EQ(error_of(edit("max_time = 10.0", "max_time = 10.0\nactive_depth = -1")),
             "c.toml:15: measurement.active_depth: value -1 is out of range: must be >= 0 (d; 0: the whole bed moves)");
+  EXPECT_EQ(error_of(edit("max_time = 10.0", "max_time = 10.0\nactive_depth = 4\nactive_boundary = \"soft\"")),
+            "c.toml:16: measurement.active_boundary: expected \"rigid\" or \"absorbing\"");
+  EXPECT_EQ(error_of(edit("max_time = 10.0", "max_time = 10.0\nactive_boundary = \"absorbing\"")),
+            "c.toml:15: measurement.active_boundary: needs active_depth > 0 (without a held layer there is no boundary)");
   EXPECT_EQ(error_of(edit("Fr = [20, 40]", "Fr = [20, -4]")), "c.toml:8: impacts.Fr: value -4 is out of range: must be > 0");
   EXPECT_NE(error_of(edit("step = 50", "step = 0")).find("impacts.theta_deg.step: value 0 is out of range"), std::string::npos);
   EXPECT_NE(error_of(edit("splash-campaign/1", "splash-campaign/2")).find("c.toml:1: schema: unknown schema"), std::string::npos);
@@ -368,13 +372,16 @@ TEST(CampaignRun, ReportsTheCostOfItsImpactsByFr) {
 TEST(CampaignRun, RecordsItsActiveRegionInRunToml) {
   const fs::path folder = fresh_folder("active-region");
   std::string text = tiny_campaign(folder.string());
-  text.replace(text.find("max_time = 10.0"), 15, "max_time = 10.0\nactive_depth = 3.5");
+  text.replace(text.find("max_time = 10.0"), 15, "max_time = 10.0\nactive_depth = 3.5\nactive_boundary = \"absorbing\"");
   const campaign::CampaignSpec spec = campaign::parse_campaign(text, "tiny.toml");
   EXPECT_EQ(spec.measure.active_depth, 3.5);
+  EXPECT_TRUE(spec.measure.absorbing_boundary);
   campaign::RunOptions one;
   one.max_new = 1;
   campaign::run_campaign(spec, one);
-  EXPECT_EQ(results::read_manifest(folder.string()).active_depth, 3.5);
+  const results::RunManifest manifest = results::read_manifest(folder.string());
+  EXPECT_EQ(manifest.active_depth, 3.5);
+  EXPECT_TRUE(manifest.absorbing_boundary);
 }
 
 TEST(CampaignProgress, TimeLeftWeighsEachImpactByItsBedsCost) {

@@ -19,8 +19,7 @@ struct Analytic {
   double restitution;
   double duration;
 };
-Analytic clipped_collision(double e_n, double k_n, double m) {
-  const double zeta = dem::damping_ratio(e_n);
+Analytic clipped_collision_of_ratio(double zeta, double k_n, double m) {
   const double w0 = std::sqrt(k_n / m);
   const double b = zeta * w0;
   const double w = w0 * std::sqrt(1.0 - zeta * zeta);
@@ -28,6 +27,7 @@ Analytic clipped_collision(double e_n, double k_n, double m) {
   const double e = std::exp(-b * t_end) * (b * std::sin(w * t_end) - w * std::cos(w * t_end)) / w;
   return {e, t_end};
 }
+Analytic clipped_collision(double e_n, double k_n, double m) { return clipped_collision_of_ratio(dem::damping_ratio(e_n), k_n, m); }
 
 struct Measured {
   double restitution;
@@ -66,6 +66,30 @@ TEST(BinaryCollision, AnalyticClippedRestitutionIsAbout0883) {
   // The unclipped oscillator (contact until h = 0) gives e_n exactly: check the formula's ingredients.
   const double zeta = dem::damping_ratio(0.88);
   EXPECT_NEAR(std::exp(-zeta * pi / std::sqrt(1 - zeta * zeta)), 0.88, 1e-12);
+}
+
+/// The restitution of a grain (d = 1) arriving at speed 1 on grain 0 (d = 1), a wall: held by
+/// World::hold (its contacts absorbing or not) or given as fixed.
+double rebound_on_wall(bool held, bool absorb) {
+  dem::Parameters p;
+  p.gravity = 0.0;
+  p.dt = dem::contact_time(p.k_n, 1.0) / 200.0;
+  dem::World world(p, {{0.0, 0.0, 0.0, 0.0, 0.0, 1.0, !held}, {1.001, 0.0, -1.0, 0.0, 0.0, 1.0, false}});
+  if (held) world.hold(0);
+  world.set_held_contacts_absorb(absorb);
+  world.run(static_cast<std::int64_t>(0.01 / p.dt) + 2000);  // the gap, then ten contact times
+  return world.grain(1).vx;
+}
+
+TEST(BinaryCollision, AHeldLayerAbsorbsWithTheImpedanceDashpotAndAWallDoesNot) {
+  // World::set_held_contacts_absorb: a contact with a held grain takes gamma = sqrt(k_n m), damping
+  // ratio 1/2 against the wall (reduced mass m), whose clipped restitution is the oscillator's
+  // (clipped_collision_of_ratio); a held grain otherwise, and a fixed wall either way, keep e_n's.
+  const dem::Parameters p;
+  EXPECT_NEAR(rebound_on_wall(true, true), clipped_collision_of_ratio(0.5, p.k_n, 1.0).restitution, 0.005);
+  EXPECT_LT(rebound_on_wall(true, true), 0.3);
+  EXPECT_NEAR(rebound_on_wall(true, false), clipped_collision(0.88, p.k_n, 1.0).restitution, 0.005);
+  EXPECT_NEAR(rebound_on_wall(false, true), clipped_collision(0.88, p.k_n, 1.0).restitution, 0.005);
 }
 
 struct Case {
