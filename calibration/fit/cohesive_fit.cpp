@@ -135,14 +135,11 @@ CombinedLaw law_of(const CombinedLayout& layout, const Eigen::VectorXd& p) {
 /// accepts (a large logarithm or exponent): such a law ejects nothing there.
 double combined_mean(const CombinedLaw& law, const splash::CohesionFactors& f, double e, double fr) {
   const splash::EjectaLaw& ej = law.ejecta;
-  const double fr_c = ej.fr_c0 * f.fr_c_factor;
-  const bool hinge = ej.onset_width == 0.0 && ej.threshold_angle_exponent == 0.0 && ej.cohesive_threshold_angle_shift == 0.0;
-  if (hinge) return fr > fr_c ? splash::ejecta_mean_linear(splash::ejecta_slope_cohesionless(ej, e) * f.n0_factor, fr, fr_c) : 0.0;
-  if (!(fr_c < 1e12) || !(ej.onset_width < 1e6) || !(ej.threshold_angle_exponent < 1e3) ||
+  if (!(ej.fr_c0 * f.fr_c_factor < 1e12) || !(ej.onset_width < 1e6) || !(ej.threshold_angle_exponent < 1e3) ||
       !(std::fabs(ej.cohesive_threshold_angle_shift) < 1e3)) {
     return 0.0;
   }
-  return splash::ejecta_mean_on_bed(ej, f, e, fr);
+  return splash::ejecta_mean_on_bed(ej, f, e, fr);  // the paper's hinge too (onset_width = 0)
 }
 
 /// The impacts of the combined fit by point: the law depends on an impact's bed, angle and Fr only, so

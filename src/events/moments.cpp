@@ -307,7 +307,7 @@ EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
   // Cut at the threshold at this angle, where a hinge has its kink, so that each piece is smooth and
   // Gauss-Legendre converges fast.
   const double e = detail::restitution(model_->data.rebound, detail::sin_impact_angle(theta));
-  const double fr_c = detail::threshold_on_bed(model_->data.ejecta, factors_.fr_c_factor, e);
+  const double fr_c = detail::threshold_on_bed(model_->data.ejecta, factors_.fr_c_factor, e).threshold;
   const double x_c = fr_c > 0.0 && fr_c < HUGE_VAL ? x.x_of(fr_c) : -HUGE_VAL;
   Average average;
   for (const auto& [a, b] : {std::pair{x.lo, std::fmin(x_c, x.hi)}, std::pair{std::fmax(x_c, x.lo), x.hi}}) {

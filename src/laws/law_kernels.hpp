@@ -66,7 +66,7 @@ inline bool is_hinge(const EjectaLaw& law) {
 inline double softplus(double y) { return (y > 0.0 ? y : 0.0) + std::log1p(std::exp(-std::fabs(y))); }
 
 /// Eq. 10 with the law's onset (EjectaLaw) at the threshold fr_c, its width w times `reference` (fr_c
-/// itself, or the cohesionless threshold: onset_reference): the hinge for a zero width or a zero
+/// itself, or the cohesionless threshold: BedThreshold): the hinge for a zero width or a zero
 /// threshold (nothing to smooth), else the smooth onset, exactly 0 at Fr = 0.
 inline double ejecta_with_onset(const EjectaLaw& law, double n0, double fr, double fr_c, double reference) {
   const double w = law.onset_width;
@@ -85,21 +85,30 @@ inline double threshold_at(const EjectaLaw& law, double fr_c, double e) {
   return fraction > 0.0 ? fr_c * std::pow(fraction, -law.threshold_angle_exponent) : std::numeric_limits<double>::infinity();
 }
 
-/// The threshold at an impact of mean restitution e on a bed whose cohesion raises Fr_c0 by f:
-/// Fr_c0 [(1 - e^2)^-gamma + (f - 1) (1 - e^2)^(kappa - gamma)] (EjectaLaw); for kappa = 0 or a
-/// cohesionless bed, threshold_at(Fr_c0 f), to the bit.
-inline double threshold_on_bed(const EjectaLaw& law, double f, double e) {
-  const double kappa = law.cohesive_threshold_angle_shift;
-  if (kappa == 0.0 || !(f > 1.0)) return threshold_at(law, law.fr_c0 * f, e);
-  const double fraction = 1.0 - e * e;
-  if (!(fraction > 0.0)) return std::numeric_limits<double>::infinity();  // no energy left in the bed
-  const double gamma = law.threshold_angle_exponent;
-  return law.fr_c0 * (std::pow(fraction, -gamma) + (f - 1.0) * std::pow(fraction, kappa - gamma));
-}
+/// The threshold at an impact of mean restitution e on a bed whose cohesion raises Fr_c0 by f, and
+/// what the onset's width is relative to there (EjectaLaw::onset_scale).
+struct BedThreshold {
+  double threshold;        ///< Fr_c0 [(1 - e^2)^-gamma + (f - 1) (1 - e^2)^(kappa - gamma)]
+  double onset_reference;  ///< the threshold itself, or the cohesionless one Fr_c0 (1 - e^2)^-gamma
+};
 
-/// What the onset's width is relative to at an impact of restitution e whose threshold is fr_c.
-inline double onset_reference(const EjectaLaw& law, double fr_c, double e) {
-  return law.onset_scale == OnsetScale::cohesionless_threshold ? threshold_at(law, law.fr_c0, e) : fr_c;
+/// BedThreshold with (1 - e^2)^-gamma taken once for both: for kappa = 0 or a cohesionless bed the
+/// threshold is threshold_at(Fr_c0 f) to the bit, and the cohesionless reference threshold_at(Fr_c0);
+/// +infinity where the bed takes no energy and either exponent is in play.
+inline BedThreshold threshold_on_bed(const EjectaLaw& law, double f, double e) {
+  const double gamma = law.threshold_angle_exponent, kappa = law.cohesive_threshold_angle_shift;
+  const bool bonds_own = kappa != 0.0 && f > 1.0, cohesionless_scale = law.onset_scale == OnsetScale::cohesionless_threshold;
+  if (gamma == 0.0 && !bonds_own) {
+    const double threshold = law.fr_c0 * f;
+    return {threshold, cohesionless_scale ? law.fr_c0 : threshold};
+  }
+  const double fraction = 1.0 - e * e;
+  constexpr double none = std::numeric_limits<double>::infinity();
+  if (!(fraction > 0.0)) return {none, none};  // no energy left in the bed
+  const double dry = std::pow(fraction, -gamma);
+  const double threshold =
+      bonds_own ? law.fr_c0 * (dry + (f - 1.0) * std::pow(fraction, kappa - gamma)) : (law.fr_c0 * f) * dry;
+  return {threshold, cohesionless_scale ? law.fr_c0 * dry : threshold};
 }
 
 /// N0's critical cohesion number at Omega0: its own where the law gives one, else the law's one break.

@@ -106,22 +106,30 @@ double threshold_at_restitution(const EjectaLaw& law, double fr_c, double e) {
   return detail::threshold_at(law, fr_c, e);
 }
 
-double threshold_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e) {
+namespace {
+/// What threshold_on_bed and ejecta_mean_on_bed refuse alike.
+void check_threshold_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e) {
   check_onset_terms(law);
   check_restitution(e);
   check_threshold_factor(bed);
   detail::check_non_negative(law.fr_c0, "Fr_c0", "(a threshold Froude number)");
-  return detail::threshold_on_bed(law, bed.fr_c_factor, e);
+}
+}  // namespace
+
+double threshold_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e) {
+  check_threshold_on_bed(law, bed, e);
+  return detail::threshold_on_bed(law, bed.fr_c_factor, e).threshold;
 }
 
 double ejecta_mean_on_bed(const EjectaLaw& law, const CohesionFactors& bed, double e, double fr) {
-  const double fr_c = threshold_on_bed(law, bed, e);
+  check_threshold_on_bed(law, bed, e);
   detail::check_froude(fr);
   if (!(bed.n0_factor >= 0.0 && bed.n0_factor <= 1.0)) {
     detail::throw_invalid("n0_factor", -1, bed.n0_factor, "a slope's cohesion factor must be in [0, 1]");
   }
   const double n0 = detail::slope_cohesionless(law, e) * bed.n0_factor;
-  return detail::ejecta_with_onset(law, n0, fr, fr_c, detail::onset_reference(law, fr_c, e));
+  const detail::BedThreshold at = detail::threshold_on_bed(law, bed.fr_c_factor, e);
+  return detail::ejecta_with_onset(law, n0, fr, at.threshold, at.onset_reference);
 }
 
 double critical_cohesion_number(const CohesionLaw& law, double omega) {

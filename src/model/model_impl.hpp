@@ -51,9 +51,10 @@ inline EjectaMean evaluate_ejecta(const ReboundLaw& rebound, const EjectaLaw& ej
                                   double fr, double theta) {
   const double e = restitution(rebound, sin_impact_angle(theta));
   EjectaMean out;
-  out.fr_c = threshold_on_bed(ejecta, factors.fr_c_factor, e);
+  const BedThreshold at = threshold_on_bed(ejecta, factors.fr_c_factor, e);
+  out.fr_c = at.threshold;
   out.n0 = slope_cohesionless(ejecta, e) * factors.n0_factor;
-  out.n_ej = ejecta_with_onset(ejecta, out.n0, fr, out.fr_c, onset_reference(ejecta, out.fr_c, e));
+  out.n_ej = ejecta_with_onset(ejecta, out.n0, fr, out.fr_c, at.onset_reference);
   out.fr_star = fr * factors.n0_factor;
   out.regime = factors.cohesive ? Regime::cohesive : Regime::cohesionless;
   return out;

@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -174,25 +176,37 @@ TEST(SmoothCohesion, TwoAtTheBreakThePowerLawFarAboveOneFarBelow) {
 }
 
 
-TEST(SchemaTwoModel, EveryPathGivesTheLawsOfLawsHpp) {
-  const auto model = splash::Model::from_toml(schema_two_model(), "smooth.toml");
-  const splash::Bed bed = model.bed(30.0, 0.02);
+/// The law at an impact of mean restitution e and Froude number fr on a bed of factors f, by the
+/// functions of laws.hpp: {N_ej, its threshold}.
+using LawsHppEjecta = std::function<std::pair<double, double>(const splash::CohesionFactors& f, double e, double fr)>;
+
+/// Bed::ejecta one by one and batched and Model::ejecta on the bed (co, omega) give `expected` at
+/// impacts from Fr = 12 to 110 and 10 to 60 deg; f is the model's cohesion law's factors there.
+void expect_every_path_gives(const splash::Model& model, double co, double omega, const LawsHppEjecta& expected) {
+  const splash::Bed bed = model.bed(co, omega);
   const std::vector<double> fr{12.0, 20.0, 35.0, 60.0, 110.0}, theta{radians(10), radians(25), radians(40), radians(55), radians(60)};
   std::vector<double> batched(fr.size());
   bed.ejecta(fr.size(), fr.data(), theta.data(), batched.data());
-  const splash::CohesionFactors f = splash::cohesion_factors(smooth_cohesion(), 30.0, 0.02);
+  const splash::CohesionFactors f = splash::cohesion_factors(smooth_cohesion(), co, omega);
   for (std::size_t i = 0; i < fr.size(); ++i) {
-    const double e = splash::restitution_mean(model.rebound_law(), theta[i]);
-    const double fr_c = splash::threshold_at_restitution(model.ejecta_law(), 16.0 * f.fr_c_factor, e);
-    const double n0 = splash::ejecta_slope_cohesionless(model.ejecta_law(), e) * f.n0_factor;
-    const double expected = splash::ejecta_mean(model.ejecta_law(), n0, fr[i], fr_c);
+    const auto [n_ej, fr_c] = expected(f, splash::restitution_mean(model.rebound_law(), theta[i]), fr[i]);
     const splash::EjectaMean one = bed.ejecta(fr[i], theta[i]);
-    EXPECT_DOUBLE_EQ(one.n_ej, expected) << i;
+    EXPECT_DOUBLE_EQ(one.n_ej, n_ej) << i;
     EXPECT_DOUBLE_EQ(one.fr_c, fr_c) << i;
-    EXPECT_DOUBLE_EQ(batched[i], expected) << i;
-    EXPECT_DOUBLE_EQ(model.ejecta(fr[i], theta[i], 30.0, 0.02).n_ej, expected) << i;
+    EXPECT_DOUBLE_EQ(batched[i], n_ej) << i;
+    EXPECT_DOUBLE_EQ(model.ejecta(fr[i], theta[i], co, omega).n_ej, n_ej) << i;
   }
+}
+
+TEST(SchemaTwoModel, EveryPathGivesTheLawsOfLawsHpp) {
+  const auto model = splash::Model::from_toml(schema_two_model(), "smooth.toml");
+  const splash::EjectaLaw law = model.ejecta_law();
+  expect_every_path_gives(model, 30.0, 0.02, [&](const splash::CohesionFactors& f, double e, double fr) {
+    const double fr_c = splash::threshold_at_restitution(law, 16.0 * f.fr_c_factor, e);
+    return std::pair{splash::ejecta_mean(law, splash::ejecta_slope_cohesionless(law, e) * f.n0_factor, fr, fr_c), fr_c};
+  });
   // The threshold falls as impacts steepen (e falls, the bed takes more energy): lower at 60 deg than 10.
+  const splash::Bed bed = model.bed(30.0, 0.02);
   EXPECT_LT(bed.ejecta(40.0, radians(60)).fr_c, bed.ejecta(40.0, radians(10)).fr_c);
 }
 
@@ -205,22 +219,12 @@ std::string bonds_threshold_model() {
 
 TEST(SchemaTwoModel, TheBondsThresholdTermsGiveTheLawsOfLawsHppOnEveryPath) {
   const auto model = splash::Model::from_toml(bonds_threshold_model(), "bonds.toml");
-  EXPECT_EQ(model.ejecta_law().cohesive_threshold_angle_shift, 2.5);
-  EXPECT_EQ(model.ejecta_law().onset_scale, splash::OnsetScale::cohesionless_threshold);
-  const splash::Bed bed = model.bed(300.0, 0.01);
-  const std::vector<double> fr{12.0, 20.0, 35.0, 60.0, 110.0}, theta{radians(10), radians(25), radians(40), radians(55), radians(60)};
-  std::vector<double> batched(fr.size());
-  bed.ejecta(fr.size(), fr.data(), theta.data(), batched.data());
-  const splash::CohesionFactors f = splash::cohesion_factors(smooth_cohesion(), 300.0, 0.01);
-  for (std::size_t i = 0; i < fr.size(); ++i) {
-    const double e = splash::restitution_mean(model.rebound_law(), theta[i]);
-    const double expected = splash::ejecta_mean_on_bed(model.ejecta_law(), f, e, fr[i]);
-    const splash::EjectaMean one = bed.ejecta(fr[i], theta[i]);
-    EXPECT_DOUBLE_EQ(one.n_ej, expected) << i;
-    EXPECT_DOUBLE_EQ(one.fr_c, splash::threshold_on_bed(model.ejecta_law(), f, e)) << i;
-    EXPECT_DOUBLE_EQ(batched[i], expected) << i;
-    EXPECT_DOUBLE_EQ(model.ejecta(fr[i], theta[i], 300.0, 0.01).n_ej, expected) << i;
-  }
+  const splash::EjectaLaw law = model.ejecta_law();
+  EXPECT_EQ(law.cohesive_threshold_angle_shift, 2.5);
+  EXPECT_EQ(law.onset_scale, splash::OnsetScale::cohesionless_threshold);
+  expect_every_path_gives(model, 300.0, 0.01, [&](const splash::CohesionFactors& f, double e, double fr) {
+    return std::pair{splash::ejecta_mean_on_bed(law, f, e, fr), splash::threshold_on_bed(law, f, e)};
+  });
 }
 
 TEST(SchemaTwoModel, TheBondsThresholdTermsAreCheckedWhereTheFileGivesThem) {
