@@ -24,7 +24,9 @@ set_tests_properties(calibration.cli PROPERTIES TIMEOUT 300 LABELS slow)
 
 add_test(NAME calibration.refit_shipped COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_refit_shipped.sh"
                                                "$<TARGET_FILE:splash_calibrate>" "${PROJECT_SOURCE_DIR}")
-set_tests_properties(calibration.refit_shipped PROPERTIES TIMEOUT 600 LABELS slow)
+# dem2d-moist's refit with its 200 bootstrap refits and cross-validation takes 5.5 min of a core on a
+# quiet machine and went past 10 min on a shared one: the timeout leaves it room.
+set_tests_properties(calibration.refit_shipped PROPERTIES TIMEOUT 1500 LABELS slow)
 
 add_executable(test_impact test_impact.cpp)
 target_link_libraries(test_impact PRIVATE splash_protocol GTest::gtest_main)
