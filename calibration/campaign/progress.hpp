@@ -1,9 +1,5 @@
-// The time a campaign run has left, from the impacts finished so far, each weighed by its expected
-// cost. A bed's impacts cost in proportion to its grains and its steps per time unit (a stiff bed's
-// dt of 5e-5 instead of 9e-5 nearly doubles them). The cost also rises with Fr (0.5 to 1.8 s of a
-// core an impact from Fr = 10 to 50 in quick.toml), which no weight here models: the runner takes
-// impacts in a shuffled order, so that what is done is a fair sample of what is left (in plan order,
-// cheap beds and low Fr would come first).
+// An impact's expected cost, by which a run hands its impacts out (costliest first) and weighs what is
+// left, and the time a run has left from the impacts finished so far.
 #ifndef CAMPAIGN_PROGRESS_HPP
 #define CAMPAIGN_PROGRESS_HPP
 
@@ -14,10 +10,16 @@
 
 namespace campaign {
 
-/// Expected cost of one impact on a bed of `grains` grains stepped at `dt`: its grain-steps per unit
-/// of simulated time (an impact's simulated duration hardly depends on Fr: 1.5 to 2.7 time units on
-/// average over the committed campaigns).
-inline double expected_impact_cost(std::size_t grains, double dt) { return static_cast<double>(grains) / dt; }
+/// Expected cost of one impact at `fr` on a bed of `grains` grains stepped at `dt`, in grain-steps: an
+/// impact costs in proportion to its grains, its steps per time unit (a stiff bed's dt of 5e-5 instead
+/// of 9e-5 nearly doubles it) and its simulated duration until the outcome is fixed, which grows with
+/// Fr: 1.21 + 0.0162 Fr time units on average over the 37,220 committed impacts (Fr 5 to 120; the
+/// line's means are within 6 % of each Fr's, tests/bench/cluster_scaling.py prints the fit). The
+/// seconds of a core follow the duration: 0.51 and 1.84 s at Fr = 10 and 50 in quick.toml, whose mean
+/// durations there are 0.81 and 3.08.
+inline double expected_impact_cost(std::size_t grains, double dt, double fr) {
+  return static_cast<double>(grains) / dt * (1.21 + 0.0162 * fr);
+}
 
 class Progress {
  public:

@@ -84,42 +84,23 @@ class Reader {
   int line_;
 };
 
-}  // namespace
-
-void save_packing(const Packing& packing, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw dem::Error("cannot write the packing file " + tmp);
-    out << magic << "\n";
-    out << "# grains: " << packing.grains.size() << ", bridges: " << packing.bridges.size()
-        << ", seed: " << packing.spec.seed << "; doubles are C99 hex floats (exact)\n";
-    out << "seed " << packing.spec.seed << " " << packing.spec.grains << "\n";
-    for (const auto& [name, ptr] : fields(packing)) out << name << " " << hex(*ptr) << "\n";
-    out << "grains " << packing.grains.size() << "\n";
-    for (const auto& g : packing.grains) {
-      out << hex(g.x) << " " << hex(g.z) << " " << hex(g.vx) << " " << hex(g.vz) << " " << hex(g.w) << " "
-          << hex(g.diameter) << " " << (g.fixed ? 1 : 0) << "\n";
-    }
-    out << "bridges " << packing.bridges.size() << "\n";
-    for (const auto& [i, j] : packing.bridges) out << i << " " << j << "\n";
-    out << "end\n";
-    if (!out.flush()) throw dem::Error("failed while writing the packing file " + tmp);
+void write_packing(const Packing& packing, std::ostream& out) {
+  out << magic << "\n";
+  out << "# grains: " << packing.grains.size() << ", bridges: " << packing.bridges.size()
+      << ", seed: " << packing.spec.seed << "; doubles are C99 hex floats (exact)\n";
+  out << "seed " << packing.spec.seed << " " << packing.spec.grains << "\n";
+  for (const auto& [name, ptr] : fields(packing)) out << name << " " << hex(*ptr) << "\n";
+  out << "grains " << packing.grains.size() << "\n";
+  for (const auto& g : packing.grains) {
+    out << hex(g.x) << " " << hex(g.z) << " " << hex(g.vx) << " " << hex(g.vz) << " " << hex(g.w) << " "
+        << hex(g.diameter) << " " << (g.fixed ? 1 : 0) << "\n";
   }
-  std::filesystem::rename(tmp, path);
+  out << "bridges " << packing.bridges.size() << "\n";
+  for (const auto& [i, j] : packing.bridges) out << i << " " << j << "\n";
+  out << "end\n";
 }
 
-std::string recipe_identity(const Packing& recipe) {
-  std::string text = "seed " + std::to_string(recipe.spec.seed) + " grains " + std::to_string(recipe.spec.grains);
-  for (const auto& [name, ptr] : fields(recipe)) {
-    if (ptr != &recipe.relax_time) text += std::string(" ") + name + " " + hex(*ptr);
-  }
-  return text;
-}
-
-Packing load_packing(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw dem::Error("cannot open the packing file " + path);
+Packing read_packing(std::istream& in, const std::string& path) {
   Reader r(in, path, 1);
   Packing p;
   {
@@ -169,6 +150,44 @@ Packing load_packing(const std::string& path) {
   std::string word;
   if (!(s >> word) || word != "end") r.fail("expected 'end'");
   return p;
+}
+
+}  // namespace
+
+void save_packing(const Packing& packing, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw dem::Error("cannot write the packing file " + tmp);
+    write_packing(packing, out);
+    if (!out.flush()) throw dem::Error("failed while writing the packing file " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Packing load_packing(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw dem::Error("cannot open the packing file " + path);
+  return read_packing(in, path);
+}
+
+std::string packing_text(const Packing& packing) {
+  std::ostringstream out;
+  write_packing(packing, out);
+  return out.str();
+}
+
+Packing parse_packing(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  return read_packing(in, name);
+}
+
+std::string recipe_identity(const Packing& recipe) {
+  std::string text = "seed " + std::to_string(recipe.spec.seed) + " grains " + std::to_string(recipe.spec.grains);
+  for (const auto& [name, ptr] : fields(recipe)) {
+    if (ptr != &recipe.relax_time) text += std::string(" ") + name + " " + hex(*ptr);
+  }
+  return text;
 }
 
 }  // namespace protocol

@@ -387,8 +387,13 @@ TEST(CampaignRun, RecordsItsActiveRegionInRunToml) {
 TEST(CampaignProgress, TimeLeftWeighsEachImpactByItsBedsCost) {
   // Two impacts on a bed stepped at dt = 1e-4 and two on a stiff bed at 5e-5, 1,000 grains each: an
   // impact on the stiff bed takes twice the steps.
-  const double soft = campaign::expected_impact_cost(1000, 1e-4), stiff = campaign::expected_impact_cost(1000, 5e-5);
+  const double soft = campaign::expected_impact_cost(1000, 1e-4, 20.0),
+               stiff = campaign::expected_impact_cost(1000, 5e-5, 20.0);
   EXPECT_DOUBLE_EQ(stiff, 2.0 * soft);
+  // The duration's line over the committed impacts: 1.21 + 0.0162 Fr time units, 1.37 at Fr = 10 and
+  // 3.15 at Fr = 120 (their means there: 1.35 and 3.21).
+  EXPECT_NEAR(campaign::expected_impact_cost(1000, 1e-4, 120.0) / campaign::expected_impact_cost(1000, 1e-4, 10.0),
+              3.21 / 1.35, 0.1);
   campaign::Progress progress({soft, soft, stiff, stiff});
   EXPECT_TRUE(std::isinf(progress.seconds_left(1.0)));
   progress.finished(soft);  // one soft impact in 10 s; what is left costs 1 + 2 + 2 of it
