@@ -24,6 +24,9 @@ option(SPLASH_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/ben
 option(SPLASH_FORTRAN "Build and install the Fortran module (needs a Fortran compiler: gfortran)" ON)
 option(SPLASH_PYTHON "Install the Python package (ctypes over the C API; needs python3-numpy to use)" ON)
 option(SPLASH_TEST_INSTALL "Test the installed copy with find_package and pkg-config consumers" ON)
+# splash-calibrate's MPI runs (docs/cluster.md); the runtime library never links MPI.
+set(SPLASH_MPI AUTO CACHE STRING "Build splash-calibrate's MPI runs: AUTO (when MPI is found: libopenmpi-dev), ON, OFF")
+set_property(CACHE SPLASH_MPI PROPERTY STRINGS AUTO ON OFF)
 option(SPLASH_FUZZ "Link tests/fuzz with libFuzzer (clang; tests/fuzz/fuzz.sh sets this up with ASan and UBSan)" OFF)
 
 if(SPLASH_FORTRAN)
@@ -53,6 +56,7 @@ add_subdirectory(calibration/protocol)
 add_subdirectory(calibration/campaign)
 add_subdirectory(calibration/fit)
 add_subdirectory(calibration/report)
+add_subdirectory(calibration/cluster)
 add_subdirectory(calibration/app)
 
 if(SPLASH_BUILD_TESTS)

@@ -1,6 +1,6 @@
 # The boundaries of docs/architecture.md that the build can see, checked when the project is
 # configured: the fit reads results files and links no engine (so another DEM's results fit the same
-# way), and the runtime library links nothing of the calibration.
+# way), and the runtime library links nothing of the calibration, nor MPI.
 
 # Every target `target` links, directly or through other targets of this project.
 function(splash_linked_targets target out)
@@ -42,4 +42,4 @@ endfunction()
 splash_forbid_link(splash_fit splash_dem splash_protocol splash_campaign)
 splash_forbid_link(splash_report splash_dem splash_protocol splash_campaign)
 splash_forbid_link(splash_results splash_dem splash_protocol splash_campaign splash_fit)
-splash_forbid_link(splash_objects splash_dem splash_protocol splash_campaign splash_fit splash_results)
+splash_forbid_link(splash_objects splash_dem splash_protocol splash_campaign splash_fit splash_results splash_cluster MPI::MPI_C)

@@ -1,6 +1,10 @@
 #include "commands.hpp"
 
 #include "campaign/runner.hpp"
+#include "cluster/launcher.hpp"
+#ifdef SPLASH_HAVE_MPI
+#include "cluster/mpi_run.hpp"
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -42,6 +46,24 @@ std::pair<int, int> parse_part(const std::string& text) {
   throw campaign::CampaignError("--part '" + text + "': expected K/N with 1 <= K <= N, e.g. 2/4");
 }
 
+/// What a run did, on stderr, and its exit status: 0 complete, 130 stopped before the end.
+int report_run(const campaign::CampaignSpec& spec, const campaign::RunOptions& options, const campaign::RunSummary& s) {
+  // What the impacts cost by Fr (docs/performance.md, "Campaigns").
+  for (const auto& c : s.cost_by_fr) {
+    std::fprintf(stderr, "%s: Fr = %g: %lld impacts, %.2f s of a core each\n", spec.name.c_str(), c.fr,
+                 static_cast<long long>(c.impacts), c.cpu_seconds / static_cast<double>(c.impacts));
+  }
+  if (s.complete) {
+    std::cerr << spec.name << ": complete, " << s.total << " impacts (" << s.done_now << " run now in "
+              << static_cast<long>(s.wall_seconds) << " s); results in "
+              << campaign::part_folder(spec, options.part, options.parts) << "\n";
+    return 0;
+  }
+  std::cerr << spec.name << ": stopped with " << s.done_before + s.done_now << " of " << s.total
+            << " impacts done; run again with --resume to complete it\n";
+  return 130;
+}
+
 int run(const RunOptions& o) {
   const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign);
   if (o.plan_only) {
@@ -59,21 +81,20 @@ int run(const RunOptions& o) {
   options.stop = &stop_requested;
   options.log = [](const std::string& line) { std::cerr << line << std::endl; };
   if (!o.part.empty()) std::tie(options.part, options.parts) = parse_part(o.part);
-  const campaign::RunSummary s = campaign::run_campaign(spec, options);
-  // What the impacts cost by Fr (docs/performance.md, "Campaigns").
-  for (const auto& c : s.cost_by_fr) {
-    std::fprintf(stderr, "%s: Fr = %g: %lld impacts, %.2f s of a core each\n", spec.name.c_str(), c.fr,
-                 static_cast<long long>(c.impacts), c.cpu_seconds / static_cast<double>(c.impacts));
+  auto report = [&](const campaign::RunSummary& s) { return report_run(spec, options, s); };
+  const cluster::Launch launch = cluster::mpi_launch();
+#ifdef SPLASH_HAVE_MPI
+  if (launch.by_mpi) {
+    const cluster::MpiSession session;
+    return cluster::run_campaign_on_ranks(session, spec, options, report);
   }
-  if (s.complete) {
-    std::cerr << spec.name << ": complete, " << s.total << " impacts (" << s.done_now << " run now in "
-              << static_cast<long>(s.wall_seconds) << " s); results in "
-              << campaign::part_folder(spec, options.part, options.parts) << "\n";
-    return 0;
+#else
+  if (launch.by_mpi && launch.ranks.value_or(2) > 1) {
+    throw campaign::CampaignError("started as one of several MPI ranks, but this splash-calibrate was built without MPI: "
+                                  "install libopenmpi-dev and rebuild it (docs/cluster.md), or use --part K/N");
   }
-  std::cerr << spec.name << ": stopped with " << s.done_before + s.done_now << " of " << s.total
-            << " impacts done; run again with --resume to complete it\n";
-  return 130;
+#endif
+  return report(campaign::run_campaign(spec, options));
 }
 
 }  // namespace
@@ -83,8 +104,10 @@ void add_run_command(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand("run", "Run a campaign: build or reuse its packing, then its impacts on all cores");
   cmd->add_option("CAMPAIGN", o->campaign, "Campaign file (TOML, docs/calibration.md)")->required();
   cmd->add_flag("--resume", o->resume, "Complete the results already in the output folder");
-  cmd->add_option("--threads", o->threads, "Worker threads (default 0: every core)")->check(CLI::Range(0, 4096));
-  cmd->footer("Ctrl-C stops after the impacts in progress; nothing is lost: run again with --resume.");
+  cmd->add_option("--threads", o->threads, "Worker threads (default 0: every core; under MPI, per rank: its share of the node's cores)")
+      ->check(CLI::Range(0, 4096));
+  cmd->footer("Ctrl-C stops after the impacts in progress; nothing is lost: run again with --resume.\n"
+              "Under mpirun or srun the ranks share the campaign, its results those of one process (docs/cluster.md).");
   cmd->add_flag("--plan", o->plan_only, "Print the beds (cohesion, stiffness, step) and the impact count, and run nothing");
   cmd->add_option("--part", o->part, "Run only part K of N (impacts with id % N == K - 1), for several processes or machines");
   cmd->callback([o, &status] { status = run(*o); });

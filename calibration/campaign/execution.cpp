@@ -112,18 +112,40 @@ bool ResultsFolder::finish(std::size_t total) {
   return true;
 }
 
+void check_part(const RunOptions& options) {
+  if (options.parts < 1 || options.part < 0 || options.part >= options.parts) {
+    throw CampaignError("part " + std::to_string(options.part + 1) + " of " + std::to_string(options.parts) +
+                        " is invalid: parts are numbered 1 to N");
+  }
+}
+
+void log_run_start(const CampaignSpec& spec, std::size_t left, std::size_t total,
+                   const std::function<void(const std::string&)>& log) {
+  if (!log || left == 0) return;
+  log(spec.name + ": " + std::to_string(left) + " of " + std::to_string(total) + " impacts to run");
+  for (const auto& line : describe_beds(spec)) log(line);
+}
+
 void write_run_files(const CampaignSpec& spec, const std::string& folder) {
   common::write_atomically((fs::path(folder) / "campaign.toml").string(), spec.text);
   results::write_manifest(folder, describe_run(spec));
 }
 
-BedWorlds load_beds(const CampaignSpec& spec, const std::vector<ImpactTask>& tasks,
-                    const std::function<void(const std::string&)>& log) {
-  BedWorlds beds(spec.beds.size());
+BedPackings load_packings(const CampaignSpec& spec, const std::vector<ImpactTask>& tasks,
+                          const std::function<void(const std::string&)>& log) {
+  BedPackings packings(spec.beds.size());
   for (const auto& t : tasks) {
-    if (!beds[t.bed]) beds[t.bed].emplace(protocol::load_world(obtain_packing(spec, t.bed, log)));
+    if (!packings[t.bed]) packings[t.bed] = obtain_packing(spec, t.bed, log);
   }
-  return beds;
+  return packings;
+}
+
+BedWorlds worlds_of(const BedPackings& packings) {
+  BedWorlds worlds(packings.size());
+  for (std::size_t k = 0; k < packings.size(); ++k) {
+    if (packings[k]) worlds[k].emplace(protocol::load_world(*packings[k]));
+  }
+  return worlds;
 }
 
 std::vector<ImpactTask> tasks_left(const CampaignSpec& spec, const std::set<std::int64_t>& done, int part, int parts) {

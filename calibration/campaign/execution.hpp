@@ -56,17 +56,26 @@ class ResultsFolder {
   std::FILE* ejecta_ = nullptr;
 };
 
+/// Throws CampaignError unless options.part is one of options.parts.
+void check_part(const RunOptions& options);
+
+/// The run's first lines: how many impacts are left of `total`, and the beds (none when nothing is left).
+void log_run_start(const CampaignSpec& spec, std::size_t left, std::size_t total,
+                   const std::function<void(const std::string&)>& log);
+
 /// The campaign file's exact text and the run's run.toml, beside the results: what a fit and a resume
 /// check them against.
 void write_run_files(const CampaignSpec& spec, const std::string& folder);
 
-/// The relaxed world of each bed that has impacts to run (empty for the others): an impact copies its
-/// bed's.
+/// The relaxed packing of each bed that has impacts to run (empty for the others).
+using BedPackings = std::vector<std::optional<protocol::Packing>>;
+/// Their worlds: an impact copies its bed's.
 using BedWorlds = std::vector<std::optional<dem::World>>;
 
-/// The worlds of the beds `tasks` hit, each obtained once (obtain_packing: poured or loaded).
-BedWorlds load_beds(const CampaignSpec& spec, const std::vector<ImpactTask>& tasks,
-                    const std::function<void(const std::string&)>& log);
+/// The packings of the beds `tasks` hit, each obtained once (obtain_packing: poured or loaded).
+BedPackings load_packings(const CampaignSpec& spec, const std::vector<ImpactTask>& tasks,
+                          const std::function<void(const std::string&)>& log);
+BedWorlds worlds_of(const BedPackings& packings);
 
 /// The impacts of part `part` of `parts` that are not in `done`.
 std::vector<ImpactTask> tasks_left(const CampaignSpec& spec, const std::set<std::int64_t>& done, int part, int parts);

@@ -173,22 +173,15 @@ std::string part_folder(const CampaignSpec& spec, int part, int parts) {
 
 RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  if (options.parts < 1 || options.part < 0 || options.part >= options.parts) {
-    throw CampaignError("part " + std::to_string(options.part + 1) + " of " + std::to_string(options.parts) +
-                        " is invalid: parts are numbered 1 to N");
-  }
+  check_part(options);
   ResultsFolder folder(spec, part_folder(spec, options.part, options.parts), options.resume);
   std::vector<ImpactTask> pending = tasks_left(spec, folder.done(), options.part, options.parts);
   RunSummary summary;
   summary.total = static_cast<std::int64_t>(pending.size() + folder.done().size());
   summary.done_before = static_cast<std::int64_t>(folder.done().size());
   if (!pending.empty()) {
-    if (options.log) {
-      options.log(spec.name + ": " + std::to_string(pending.size()) + " of " + std::to_string(summary.total) +
-                  " impacts to run");
-      for (const auto& line : describe_beds(spec)) options.log(line);
-    }
-    const BedWorlds beds = load_beds(spec, pending, options.log);
+    log_run_start(spec, pending.size(), static_cast<std::size_t>(summary.total), options.log);
+    const BedWorlds beds = worlds_of(load_packings(spec, pending, options.log));
     order_costliest_first(pending, beds);
     std::vector<double> costs;
     for (const auto& t : pending) costs.push_back(expected_cost(t, beds));
