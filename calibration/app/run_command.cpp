@@ -31,6 +31,7 @@ struct RunOptions {
   int threads = 0;
   std::string part;
   bool plan_only = false;
+  bool packings_only = false;
 };
 
 /// "K/N" -> (K - 1, N).
@@ -72,6 +73,16 @@ int run(const RunOptions& o) {
     for (const auto& line : campaign::describe_beds(spec)) std::printf("%s\n", line.c_str());
     return 0;
   }
+  const cluster::Launch launch = cluster::mpi_launch();
+  if (o.packings_only) {
+    if (launch.by_mpi && launch.ranks.value_or(2) > 1) {
+      throw campaign::CampaignError("--packings-only pours on one process: run it without mpirun or srun");
+    }
+    campaign::prepare_packings(spec, [](const std::string& line) { std::cerr << line << std::endl; });
+    std::fprintf(stderr, "%s: the packings of its %zu beds are in %s\n", spec.name.c_str(), spec.beds.size(),
+                 spec.packing_cache.c_str());
+    return 0;
+  }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   std::signal(SIGXFSZ, SIG_IGN);  // past a file size limit a write fails (reported, status 74), not the process
@@ -82,7 +93,6 @@ int run(const RunOptions& o) {
   options.log = [](const std::string& line) { std::cerr << line << std::endl; };
   if (!o.part.empty()) std::tie(options.part, options.parts) = parse_part(o.part);
   auto report = [&](const campaign::RunSummary& s) { return report_run(spec, options, s); };
-  const cluster::Launch launch = cluster::mpi_launch();
 #ifdef SPLASH_HAVE_MPI
   if (launch.by_mpi) {
     const cluster::MpiSession session;
@@ -109,6 +119,8 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->footer("Ctrl-C stops after the impacts in progress; nothing is lost: run again with --resume.\n"
               "Under mpirun or srun the ranks share the campaign, its results those of one process (docs/cluster.md).");
   cmd->add_flag("--plan", o->plan_only, "Print the beds (cohesion, stiffness, step) and the impact count, and run nothing");
+  cmd->add_flag("--packings-only", o->packings_only,
+                "Pour and settle every bed's packing into the cache and run no impact (before the parts of a job array)");
   cmd->add_option("--part", o->part, "Run only part K of N (impacts with id % N == K - 1), for several processes or machines");
   cmd->callback([o, &status] { status = run(*o); });
 }

@@ -13,8 +13,8 @@ namespace campaign {
 /// Expected cost of one impact at `fr` on a bed of `grains` grains stepped at `dt`, in grain-steps: an
 /// impact costs in proportion to its grains, its steps per time unit (a stiff bed's dt of 5e-5 instead
 /// of 9e-5 nearly doubles it) and its simulated duration until the outcome is fixed, which grows with
-/// Fr: 1.21 + 0.0162 Fr time units on average over the 37,220 committed impacts (Fr 5 to 120; the
-/// line's means are within 6 % of each Fr's, tests/bench/cluster_scaling.py prints the fit). The
+/// Fr: 1.21 + 0.0162 Fr time units on average over the 37,220 committed impacts (Fr 5 to 120; within
+/// 10 % of the mean at the Fr values of 87 % of them, tests/bench/cluster_scaling.py prints the fit). The
 /// seconds of a core follow the duration: 0.51 and 1.84 s at Fr = 10 and 50 in quick.toml, whose mean
 /// durations there are 0.81 and 3.08.
 inline double expected_impact_cost(std::size_t grains, double dt, double fr) {

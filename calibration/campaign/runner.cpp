@@ -128,6 +128,10 @@ protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index
   return settled;
 }
 
+void prepare_packings(const CampaignSpec& spec, const std::function<void(const std::string&)>& log) {
+  for (std::size_t bed = 0; bed < spec.beds.size(); ++bed) obtain_packing(spec, bed, log);
+}
+
 results::RunManifest describe_run(const CampaignSpec& spec) {
   results::RunManifest run;
   run.campaign = spec.name;

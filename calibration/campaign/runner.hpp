@@ -39,6 +39,10 @@ std::vector<ImpactTask> plan(const CampaignSpec& spec);
 protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index,
                                  const std::function<void(const std::string&)>& log);
 
+/// Every bed's packing into spec.packing_cache (poured, settled or found there), and no impact: what
+/// the parts of a campaign then load instead of each pouring its own.
+void prepare_packings(const CampaignSpec& spec, const std::function<void(const std::string&)>& log);
+
 struct RunOptions {
   bool resume = false;            ///< complete an existing results folder instead of refusing it
   int threads = 0;                ///< 0: every core

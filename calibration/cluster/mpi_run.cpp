@@ -118,18 +118,25 @@ ResultMessage decode(const std::string& text) {
 }
 
 /// Every bed's packing from rank 0 to every rank, once: its file's text (exact hex floats), so each
-/// rank's world is rank 0's bit for bit. Collective; empty beds stay empty.
-void broadcast_packings(campaign::BedPackings& packings, bool root) {
+/// rank's world is rank 0's bit for bit. Collective; empty beds stay empty. Returns the bytes sent.
+long long broadcast_packings(campaign::BedPackings& packings, bool root) {
+  long long bytes = 0;
   for (std::size_t k = 0; k < packings.size(); ++k) {
     std::string text = root && packings[k] ? protocol::packing_text(*packings[k]) : std::string();
     long long n = static_cast<long long>(text.size());
     MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
     if (n > INT_MAX) throw dem::Error("bed " + std::to_string(k + 1) + "'s packing is too large to broadcast (over 2 GB)");
     if (n == 0) continue;
+    bytes += n;
     text.resize(static_cast<std::size_t>(n));
     MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
     if (!root) packings[k] = protocol::parse_packing(text, "bed " + std::to_string(k + 1) + "'s packing from rank 0");
   }
+  return bytes;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 /// Threads for each rank when --threads does not say: the cores the launcher bound this rank to, but no
@@ -176,7 +183,9 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
     throw;
   }
   for (int r = 1; r < session.ranks(); ++r) send_text("", r, tag_setup);
-  broadcast_packings(packings, true);
+  const auto broadcast_started = std::chrono::steady_clock::now();
+  const long long broadcast_bytes = broadcast_packings(packings, true);
+  const double broadcast_seconds = seconds_since(broadcast_started);
   const campaign::BedWorlds beds = campaign::worlds_of(packings);
   packings.clear();
   if (options.log && !pending.empty()) {
@@ -213,12 +222,18 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
     }
     MPI_Send(ids.data(), static_cast<int>(ids.size()), MPI_INT64_T, to, tag_tasks, MPI_COMM_WORLD);
   };
+  // What serving the other ranks costs rank 0's main thread: the figure that says how many ranks one
+  // coordinator can feed (docs/cluster.md).
+  long long messages = 0;
+  double serving_seconds = 0.0;
   for (int active = session.ranks() - 1; active > 0;) {
     const std::optional<MPI_Status> status = probe(MPI_ANY_SOURCE, MPI_ANY_TAG);
     if (!status) {
       nap();
       continue;
     }
+    const auto served = std::chrono::steady_clock::now();
+    ++messages;
     const int from = status->MPI_SOURCE;
     switch (status->MPI_TAG) {
       case tag_request:
@@ -248,8 +263,16 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
         receive_text(*status);
         --active;
     }
+    serving_seconds += seconds_since(served);
   }
   own.join();
+  if (options.log && session.ranks() > 1) {
+    char line[200];
+    std::snprintf(line, sizeof line, "MPI: packings broadcast in %.3f s (%.1f MB); rank 0 served %lld messages, %.1f us each",
+                  broadcast_seconds, 1e-6 * static_cast<double>(broadcast_bytes), messages,
+                  messages ? 1e6 * serving_seconds / static_cast<double>(messages) : 0.0);
+    options.log(line);
+  }
 
   int status = 0;
   std::exception_ptr error;
@@ -258,7 +281,7 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
     summary.done_now = recorder.finished();
     summary.cost_by_fr = recorder.cost_by_fr();
     summary.complete = folder->finish(static_cast<std::size_t>(summary.total));
-    summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    summary.wall_seconds = seconds_since(started);
     status = report(summary);
   } catch (...) {
     error = std::current_exception();

@@ -5,8 +5,6 @@
 
 #include "write_error.hpp"
 
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -14,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 namespace common {
 
@@ -35,9 +35,11 @@ inline std::string write_access_problem(const std::filesystem::path& folder, boo
   return "";
 }
 
-/// Writes `text` to `path` through `path.tmp`. Throws WriteError naming the file and the reason.
+/// Writes `text` to `path` through `path.tmp.PID`, renamed into place: a reader sees the old file or
+/// the new one, and processes that share a folder (the parts of a campaign, one packing cache) never
+/// write into one temporary file. Throws WriteError naming the file and the reason.
 inline void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;

@@ -1,5 +1,7 @@
 #include "packing_file.hpp"
 
+#include "common/files.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -155,14 +157,7 @@ Packing read_packing(std::istream& in, const std::string& path) {
 }  // namespace
 
 void save_packing(const Packing& packing, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw dem::Error("cannot write the packing file " + tmp);
-    write_packing(packing, out);
-    if (!out.flush()) throw dem::Error("failed while writing the packing file " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  common::write_atomically(path, packing_text(packing));
 }
 
 Packing load_packing(const std::string& path) {

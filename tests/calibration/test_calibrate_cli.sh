@@ -72,7 +72,12 @@ packing_cache = "packings"
 EOT
 start=$(date +%s)
 "$calibrate" run --plan wet.toml | grep -q "bed 18: packing seed 5, Co = 1000, Omega = 0.01, k_n = 1.6e+06" || fail "plan: $("$calibrate" run --plan wet.toml)"
+# --packings-only pours and settles every bed into the cache and runs nothing; the run then pours none.
+"$calibrate" run --packings-only wet.toml 2> wet-packings.log || fail "packings only: $(cat wet-packings.log)"
+(( $(grep -c "packing: settling the bed" wet-packings.log) == 20 )) || fail "packings only: $(cat wet-packings.log)"
+[[ ! -e wet/impacts.csv ]] || fail "--packings-only ran impacts"
 "$calibrate" run wet.toml 2> wet.log || fail "wet run: $(cat wet.log)"
+! grep -qE "packing: (pouring|settling)" wet.log || fail "the wet run made a packing that --packings-only had made: $(cat wet.log)"
 "$calibrate" fit wet -o tiny-wet.toml --bootstrap 10 --validate --report wet-report > wet-fit.log || fail "wet fit: $(cat wet-fit.log)"
 grep -q "leave one bed out (its packings pooled), 20 folds" wet-fit.log || fail "no bed-out validation: $(grep -A8 cross-validation wet-fit.log)"
 /usr/bin/python3 -c "import json, sys; v = json.load(open('wet-report/fit.json'))['validation']; sys.exit(0 if v['leave_bed_out']['points'] else 1)" ||
