@@ -30,25 +30,6 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t id) {
   return z ^ (z >> 31);
 }
 
-/// The packing cache must be able to take what a pour is about to make: checked before the pour's
-/// minutes, not after them.
-void require_writable_cache(const fs::path& folder) {
-  if (const std::string problem = common::write_access_problem(folder, true); !problem.empty()) {
-    throw common::WriteError("cannot write the packing cache " + folder.string() + ": " + problem +
-                             " ([output] packing_cache names it)");
-  }
-}
-
-/// What a new packing turned out to be: its grains, bulk volume fraction and coordination.
-void log_stats(const protocol::Packing& packing, const std::function<void(const std::string&)>& log) {
-  if (!log) return;
-  const protocol::PackingStats s = protocol::measure(packing);
-  char line[160];
-  std::snprintf(line, sizeof line, "packing: %zu bed grains, bulk volume fraction %.3f, coordination %.2f, surface at %.1f d",
-                s.bed_grains, s.volume_fraction, s.mean_coordination, s.surface_height);
-  log(line);
-}
-
 }  // namespace
 
 std::vector<ImpactTask> plan(const CampaignSpec& spec) {
@@ -81,50 +62,100 @@ std::vector<ImpactTask> plan(const CampaignSpec& spec) {
   return tasks;
 }
 
-protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index,
-                                 const std::function<void(const std::string&)>& log) {
-  const BedSpec& bed = spec.beds.at(bed_index);
-  protocol::PackingSpec p = spec.packing;
-  p.seed = bed.packing_seed;
+namespace {
+
+/// The recipe of bed `bed_index`'s dry pour: the campaign's packing with the bed's seed.
+protocol::Packing pour_recipe(const CampaignSpec& spec, std::size_t bed_index) {
   protocol::Packing recipe;
-  recipe.spec = p;
-  recipe.dem = p.dem;
-  const std::string poured = protocol::recipe_identity(recipe);
+  recipe.spec = spec.packing;
+  recipe.spec.seed = spec.beds.at(bed_index).packing_seed;
+  recipe.dem = recipe.spec.dem;
+  return recipe;
+}
+
+bool settled_from_dry(const CampaignSpec& spec, std::size_t bed_index) {
+  const BedSpec& bed = spec.beds.at(bed_index);
+  const protocol::PackingSpec& p = spec.packing;
+  return bed.has_bridges() || bed.k_n != p.dem.k_n || bed.dt != p.dem.dt || bed.mu != p.dem.mu;
+}
+
+std::string cache_file(const CampaignSpec& spec, const char* kind, const std::string& identity) {
   char name[64];
-  std::snprintf(name, sizeof name, "dry-%016llx.pack", static_cast<unsigned long long>(common::fnv1a64(poured)));
-  require_writable_cache(spec.packing_cache);
-  const std::string dry_path = (fs::path(spec.packing_cache) / name).string();
-  protocol::Packing dry;
-  if (fs::exists(dry_path)) {
-    dry = protocol::load_packing(dry_path);
-    if (log) log("packing: reusing " + dry_path);
-  } else {
-    if (log) log("packing: pouring and relaxing a new bed (about a minute per 1,600 grains), cached in " + dry_path);
-    dry = protocol::build_packing(p);
-    protocol::save_packing(dry, dry_path);
-    log_stats(dry, log);
-  }
-  if (!bed.has_bridges() && bed.k_n == p.dem.k_n && bed.dt == p.dem.dt && bed.mu == p.dem.mu) return dry;
+  std::snprintf(name, sizeof name, "%s-%016llx.pack", kind, static_cast<unsigned long long>(common::fnv1a64(identity)));
+  return (fs::path(spec.packing_cache) / name).string();
+}
+
+}  // namespace
+
+PackingPaths packing_paths(const CampaignSpec& spec, std::size_t bed_index) {
+  protocol::Packing recipe = pour_recipe(spec, bed_index);
+  const std::string poured = protocol::recipe_identity(recipe);
+  PackingPaths paths;
+  paths.dry = cache_file(spec, "dry", poured);
+  if (!settled_from_dry(spec, bed_index)) return paths;
   // Every bed of a campaign comes from the same poured packing: bridges set and stiffness changed on it,
   // so its identity is the pour's and the settling's.
+  const BedSpec& bed = spec.beds[bed_index];
   recipe.cohesion = bed.cohesion;
   recipe.dem.k_n = bed.k_n;
   recipe.dem.dt = bed.dt;
   recipe.dem.mu = bed.mu;
-  std::snprintf(name, sizeof name, "bed-%016llx.pack",
-                static_cast<unsigned long long>(common::fnv1a64(poured + " settled " + protocol::recipe_identity(recipe))));
-  const std::string bed_path = (fs::path(spec.packing_cache) / name).string();
-  if (fs::exists(bed_path)) {
-    if (log) log("packing: reusing " + bed_path);
-    return protocol::load_packing(bed_path);
+  paths.settled = cache_file(spec, "bed", poured + " settled " + protocol::recipe_identity(recipe));
+  return paths;
+}
+
+protocol::Packing pour_packing(const CampaignSpec& spec, std::size_t bed_index) {
+  return protocol::build_packing(pour_recipe(spec, bed_index).spec);
+}
+
+protocol::Packing settle_packing(const CampaignSpec& spec, std::size_t bed_index, const protocol::Packing& dry) {
+  const BedSpec& bed = spec.beds.at(bed_index);
+  return protocol::activate_cohesion(dry, bed.cohesion, bed.k_n, bed.dt, bed.mu);
+}
+
+void log_packing(const protocol::Packing& packing, const std::function<void(const std::string&)>& log) {
+  if (!log) return;
+  const protocol::PackingStats s = protocol::measure(packing);
+  char line[160];
+  std::snprintf(line, sizeof line, "packing: %zu bed grains, bulk volume fraction %.3f, coordination %.2f, surface at %.1f d",
+                s.bed_grains, s.volume_fraction, s.mean_coordination, s.surface_height);
+  log(line);
+}
+
+void require_writable_cache(const CampaignSpec& spec) {
+  if (const std::string problem = common::write_access_problem(spec.packing_cache, true); !problem.empty()) {
+    throw common::WriteError("cannot write the packing cache " + spec.packing_cache + ": " + problem +
+                             " ([output] packing_cache names it)");
   }
+}
+
+protocol::Packing obtain_packing(const CampaignSpec& spec, std::size_t bed_index,
+                                 const std::function<void(const std::string&)>& log) {
+  const PackingPaths paths = packing_paths(spec, bed_index);
+  require_writable_cache(spec);
+  protocol::Packing dry;
+  if (fs::exists(paths.dry)) {
+    dry = protocol::load_packing(paths.dry);
+    if (log) log("packing: reusing " + paths.dry);
+  } else {
+    if (log) log("packing: pouring and relaxing a new bed (about a minute per 1,600 grains), cached in " + paths.dry);
+    dry = pour_packing(spec, bed_index);
+    protocol::save_packing(dry, paths.dry);
+    log_packing(dry, log);
+  }
+  if (paths.settled.empty()) return dry;
+  if (fs::exists(paths.settled)) {
+    if (log) log("packing: reusing " + paths.settled);
+    return protocol::load_packing(paths.settled);
+  }
+  const BedSpec& bed = spec.beds[bed_index];
   char what[160];
   std::snprintf(what, sizeof what, "packing: settling the bed at Co = %g, Omega = %g, k_n = %g, mu = %g, cached in ",
                 bed.cohesion.co, bed.cohesion.omega, bed.k_n, bed.mu);
-  if (log) log(what + bed_path);
-  protocol::Packing settled = protocol::activate_cohesion(dry, bed.cohesion, bed.k_n, bed.dt, bed.mu);
-  protocol::save_packing(settled, bed_path);
-  log_stats(settled, log);
+  if (log) log(what + paths.settled);
+  protocol::Packing settled = settle_packing(spec, bed_index, dry);
+  protocol::save_packing(settled, paths.settled);
+  log_packing(settled, log);
   return settled;
 }
 

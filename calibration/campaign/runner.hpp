@@ -33,6 +33,23 @@ struct ImpactTask {
 /// seed. Every bed takes the same impacts: the seed derives from the impact's place within its bed.
 std::vector<ImpactTask> plan(const CampaignSpec& spec);
 
+/// Where the packing cache keeps bed `bed_index`'s packings, named by everything that shapes them: its
+/// dry pour, and the bed settled from it ("" when the bed is the dry packing itself: no bridges, and the
+/// pour's stiffness, step and friction).
+struct PackingPaths {
+  std::string dry, settled;
+};
+PackingPaths packing_paths(const CampaignSpec& spec, std::size_t bed_index);
+/// Bed `bed_index`'s dry packing poured and relaxed (a minute per 1,600 grains), and the bed settled
+/// from it with its bridges and at its stiffness: what obtain_packing caches.
+protocol::Packing pour_packing(const CampaignSpec& spec, std::size_t bed_index);
+protocol::Packing settle_packing(const CampaignSpec& spec, std::size_t bed_index, const protocol::Packing& dry);
+/// Throws common::WriteError unless the packing cache can take new files: checked before a pour's
+/// minutes, not after them.
+void require_writable_cache(const CampaignSpec& spec);
+/// One line on what a new packing turned out to be: its grains, bulk volume fraction, coordination.
+void log_packing(const protocol::Packing& packing, const std::function<void(const std::string&)>& log);
+
 /// The relaxed packing of bed `bed_index`: the dry packing is poured once (at [packing]'s k_n and dt),
 /// then settled with the bed's bridges and at its stiffness; both are cached in spec.packing_cache
 /// (keyed by everything that shapes them) and reused.

@@ -11,7 +11,7 @@ if(NOT MPI_C_FOUND)
   message(STATUS "splash: MPI not found; splash-calibrate runs campaigns in one process (install libopenmpi-dev for MPI runs)")
   return()
 endif()
-add_library(splash_cluster STATIC mpi_run.cpp)
+add_library(splash_cluster STATIC messages.cpp packings.cpp mpi_run.cpp)
 # MPI's C interface only: the deprecated C++ bindings stay out (OMPI_SKIP_MPICXX, MPICH_SKIP_MPICXX).
 target_link_libraries(splash_cluster PUBLIC splash_campaign PRIVATE MPI::MPI_C)
 target_compile_definitions(splash_cluster PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

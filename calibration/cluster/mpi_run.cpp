@@ -1,24 +1,21 @@
 #include "mpi_run.hpp"
 
+#include "messages.hpp"
+#include "packings.hpp"
+
 #include "campaign/execution.hpp"
 #include "dem/error.hpp"
-#include "protocol/packing_file.hpp"
-
-#include <mpi.h>
 
 #include <algorithm>
 #include <chrono>
-#include <climits>
 #include <condition_variable>
 #include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
 #include <sched.h>
-#include <unistd.h>
 
 namespace cluster {
 
@@ -26,65 +23,6 @@ using campaign::ImpactTask;
 using results::ImpactRecord;
 
 namespace {
-
-// Rank 0 receives requests, results, failures and farewells; the others receive the setup's verdict,
-// task ids and the run's end.
-enum Tag : int { tag_request = 1, tag_result, tag_failure, tag_done, tag_setup, tag_tasks, tag_end };
-
-/// The launcher's process (mpirun, orted, slurmstepd), the parent of every rank while the job lives.
-const pid_t launcher = getppid();
-
-/// What a rank waiting for a message does between looks: a millisecond is nothing beside an impact's
-/// second, and leaves the core to the threads that simulate. A rank whose launcher is gone (mpirun
-/// killed, or ended at a time limit before its ranks) ends there: no peer is left to answer, and every
-/// result rank 0 received is already in its files.
-void nap() {
-  if (getppid() != launcher) std::_Exit(130);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1));
-}
-
-std::optional<MPI_Status> probe(int source, int tag) {
-  int flag = 0;
-  MPI_Status status;
-  MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &status);
-  if (!flag) return std::nullopt;
-  return status;
-}
-
-MPI_Status wait_for_message(int source, int tag) {
-  for (;;) {
-    if (const auto status = probe(source, tag)) return *status;
-    nap();
-  }
-}
-
-std::string receive_text(const MPI_Status& status) {
-  int n = 0;
-  MPI_Get_count(&status, MPI_CHAR, &n);
-  std::string text(static_cast<std::size_t>(n), '\0');
-  MPI_Recv(text.data(), n, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-  return text;
-}
-
-void send_text(const std::string& text, int to, int tag) {
-  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
-}
-
-int receive_int(const MPI_Status& status) {
-  int value = 0;
-  MPI_Recv(&value, 1, MPI_INT, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-  return value;
-}
-
-void send_int(int value, int to, int tag) { MPI_Send(&value, 1, MPI_INT, to, tag, MPI_COMM_WORLD); }
-
-std::vector<std::int64_t> receive_ids(const MPI_Status& status) {
-  int n = 0;
-  MPI_Get_count(&status, MPI_INT64_T, &n);
-  std::vector<std::int64_t> ids(static_cast<std::size_t>(n));
-  MPI_Recv(ids.data(), n, MPI_INT64_T, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-  return ids;
-}
 
 /// One finished impact as a rank sends it to rank 0: the rows rank 0 appends, byte for byte what it
 /// would have written itself, and how many new tasks the rank asks for with it.
@@ -115,24 +53,6 @@ ResultMessage decode(const std::string& text) {
   m.ejecta_rows = text.substr(static_cast<std::size_t>(used), ejecta);
   m.impact_line = text.substr(static_cast<std::size_t>(used) + ejecta);
   return m;
-}
-
-/// Every bed's packing from rank 0 to every rank, once: its file's text (exact hex floats), so each
-/// rank's world is rank 0's bit for bit. Collective; empty beds stay empty. Returns the bytes sent.
-long long broadcast_packings(campaign::BedPackings& packings, bool root) {
-  long long bytes = 0;
-  for (std::size_t k = 0; k < packings.size(); ++k) {
-    std::string text = root && packings[k] ? protocol::packing_text(*packings[k]) : std::string();
-    long long n = static_cast<long long>(text.size());
-    MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
-    if (n > INT_MAX) throw dem::Error("bed " + std::to_string(k + 1) + "'s packing is too large to broadcast (over 2 GB)");
-    if (n == 0) continue;
-    bytes += n;
-    text.resize(static_cast<std::size_t>(n));
-    MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
-    if (!root) packings[k] = protocol::parse_packing(text, "bed " + std::to_string(k + 1) + "'s packing from rank 0");
-  }
-  return bytes;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -171,23 +91,22 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
   const auto started = std::chrono::steady_clock::now();
   std::optional<campaign::ResultsFolder> folder;
   std::vector<ImpactTask> pending;
-  campaign::BedPackings packings;
+  std::string state;
   try {
     campaign::check_part(options);
     folder.emplace(spec, campaign::part_folder(spec, options.part, options.parts), options.resume);
     pending = campaign::tasks_left(spec, folder->done(), options.part, options.parts);
     campaign::log_run_start(spec, pending.size(), pending.size() + folder->done().size(), options.log);
-    packings = campaign::load_packings(spec, pending, options.log);
+    state = cache_state(spec, pending);
   } catch (...) {
-    for (int r = 1; r < session.ranks(); ++r) send_text("failed", r, tag_setup);  // rank 0 reports why
+    for (int r = 1; r < session.ranks(); ++r) send_text("F", r, tag_setup);  // rank 0 reports why
     throw;
   }
-  for (int r = 1; r < session.ranks(); ++r) send_text("", r, tag_setup);
-  const auto broadcast_started = std::chrono::steady_clock::now();
-  const long long broadcast_bytes = broadcast_packings(packings, true);
-  const double broadcast_seconds = seconds_since(broadcast_started);
-  const campaign::BedWorlds beds = campaign::worlds_of(packings);
-  packings.clear();
+  for (int r = 1; r < session.ranks(); ++r) send_text("K" + state, r, tag_setup);
+  const auto sharing_started = std::chrono::steady_clock::now();
+  const campaign::BedWorlds beds =
+      campaign::worlds_of(make_packings_on_ranks(0, session.ranks(), spec, state, options.log));
+  const double sharing_seconds = seconds_since(sharing_started);
   if (options.log && !pending.empty()) {
     options.log("MPI: " + std::to_string(session.ranks()) + " ranks of " + std::to_string(threads) + " threads each");
   }
@@ -220,7 +139,7 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
       if (!task) break;
       ids.push_back(task->id);
     }
-    MPI_Send(ids.data(), static_cast<int>(ids.size()), MPI_INT64_T, to, tag_tasks, MPI_COMM_WORLD);
+    send_ids(ids, to, tag_tasks);
   };
   // What serving the other ranks costs rank 0's main thread: the figure that says how many ranks one
   // coordinator can feed (docs/cluster.md).
@@ -268,8 +187,8 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
   own.join();
   if (options.log && session.ranks() > 1) {
     char line[200];
-    std::snprintf(line, sizeof line, "MPI: packings broadcast in %.3f s (%.1f MB); rank 0 served %lld messages, %.1f us each",
-                  broadcast_seconds, 1e-6 * static_cast<double>(broadcast_bytes), messages,
+    std::snprintf(line, sizeof line, "MPI: packings made and shared in %.3f s; rank 0 served %lld messages, %.1f us each",
+                  sharing_seconds, messages,
                   messages ? 1e6 * serving_seconds / static_cast<double>(messages) : 0.0);
     options.log(line);
   }
@@ -293,12 +212,12 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
 
 /// Every other rank: its share of threads, fed task ids by rank 0 and sending back each result, until
 /// rank 0 has no more to give or this rank is told to stop.
-int work(const campaign::CampaignSpec& spec, const campaign::RunOptions& options, int threads) {
-  if (!receive_text(wait_for_message(0, tag_setup)).empty()) return 0;  // rank 0 reports why
-  campaign::BedPackings packings(spec.beds.size());
-  broadcast_packings(packings, false);
-  const campaign::BedWorlds beds = campaign::worlds_of(packings);
-  packings.clear();
+int work(const MpiSession& session, const campaign::CampaignSpec& spec, const campaign::RunOptions& options,
+         int threads) {
+  const std::string setup = receive_text(wait_for_message(0, tag_setup));
+  if (setup.front() != 'K') return 0;  // rank 0 reports why
+  const campaign::BedWorlds beds =
+      campaign::worlds_of(make_packings_on_ranks(session.rank(), session.ranks(), spec, setup.substr(1), {}));
   const std::vector<ImpactTask> all = campaign::plan(spec);
 
   std::mutex mutex;  // guards what follows
@@ -393,7 +312,7 @@ int run_campaign_on_ranks(const MpiSession& session, const campaign::CampaignSpe
                           const std::function<int(const campaign::RunSummary&)>& report) {
   const int threads = threads_per_rank(options.threads);
   if (session.rank() == 0) return coordinate(session, spec, options, threads, report);
-  return work(spec, options, threads);
+  return work(session, spec, options, threads);
 }
 
 }  // namespace cluster

@@ -1,9 +1,10 @@
-// A campaign run by the ranks of an MPI job (docs/cluster.md). Rank 0 holds the results folder: it
-// pours or loads each bed's packing once and broadcasts it, hands the impacts out one at a time,
+// A campaign run by the ranks of an MPI job (docs/cluster.md). Rank 0 holds the results folder and the
+// packing cache; the packings the cache lacks are made over the ranks, and every rank gets every bed's
+// (packings.hpp). Rank 0 then hands the impacts out one at a time,
 // costliest first, to whichever thread of whichever rank is free (its own among them), and appends each
 // result as it arrives; the finished files are sorted by id, so they are those of a one-process run, bit
 // for bit, whatever the number of ranks. Only MPI's main thread calls MPI (MPI_THREAD_FUNNELED), and it
-// waits by polling with short sleeps, since a blocking MPI call spins a core the impacts need.
+// waits by polling with short naps (messages.hpp).
 //
 // Stopping: SIGINT or SIGTERM on rank 0 stops the handing out, on another rank that rank's taking; the
 // impacts in flight finish and are written. A rank killed outright takes the job with it (mpirun ends

@@ -12,8 +12,10 @@ Run from the repository's root. What it reads:
 The model is the runner's (calibration/cluster/mpi_run.cpp):
 - an impact costs `ns_per_grain_step * grains * end_time / dt` seconds of a core, grains in proportion
   to the box's area;
-- rank 0 first makes or loads the packings (serially), then broadcasts each bed's (a binomial tree:
-  ceil(log2 N) steps of `latency + bytes / bandwidth`);
+- first the packings: cached, rank 0 loads them; else the pours, then the settlings, are shared out
+  round robin over the ranks (packings.hpp: ceil(pours / N) pours, then ceil(settlings / N)
+  settlings on the busiest rank); each bed's is broadcast (a binomial tree: ceil(log2 N) steps of
+  `latency + bytes / bandwidth`);
 - it hands the impacts out costliest first by the runner's cost model (progress.hpp: grains / dt *
   (1.21 + 0.0162 Fr)), one at a time, to whichever rank is free first; every hand-out to another rank
   takes rank 0's main thread `serve_us` (one server: a rank waits while rank 0 serves another) and the
@@ -112,18 +114,21 @@ def main():
             packings += npk
         work = sum(c for _, c in impacts)
         longest = max(c for _, c in impacts)
-        cold = packings * inputs["pour_seconds"] + wet * inputs["settle_seconds"]
+        cold_one = packings * inputs["pour_seconds"] + wet * inputs["settle_seconds"]
         cached = beds * inputs["load_seconds"]
+
+        def cold(r):
+            return math.ceil(packings / r) * inputs["pour_seconds"] + math.ceil(wet / r) * inputs["settle_seconds"]
         print(f"## {workload['name']}: {len(impacts)} impacts on {beds} beds, {work / 3600:.1f} h of a core; "
-              f"making its packings ({packings} pours, {wet} wet beds settled) takes rank 0 {cold:.0f} s")
+              f"making its packings ({packings} pours, {wet} wet beds settled) takes one rank {cold_one:.0f} s")
         print("| ranks | makespan, packings cached | efficiency | work / ranks | longest impact | broadcast | "
               "rank 0 serving | bound | makespan, packings made first | efficiency |")
         print("|---|---|---|---|---|---|---|---|---|---|")
         t1 = simulate(impacts, beds, cached, 1, inputs)[0]
-        t1_cold = simulate(impacts, beds, cold, 1, inputs)[0]
+        t1_cold = simulate(impacts, beds, cold(1), 1, inputs)[0]
         for r in args.ranks:
             warm, broadcast, served = simulate(impacts, beds, cached, r, inputs)
-            cold_span = simulate(impacts, beds, cold, r, inputs)[0]
+            cold_span = simulate(impacts, beds, cold(r), r, inputs)[0]
             bounds = {"the work": work / r, "the longest impact": longest, "the broadcast": broadcast,
                       "rank 0's serving": served}
             bound = max(bounds, key=bounds.get)

@@ -2,7 +2,7 @@
 # splash-calibrate under mpirun (docs/cluster.md): three ranks give the results folder of one process
 # with one thread, byte for byte; a rank killed mid-campaign and the job resumed on two ranks, and the
 # job stopped by SIGTERM (as a scheduler at its time limit) and resumed on three, give the same bytes
-# again; a refused run is reported once. (A background job of a script ignores SIGINT, and mpirun
+# again; packings made over the ranks are one process's; a refused run is reported once. (A background job of a script ignores SIGINT, and mpirun
 # leaves it ignored: SIGTERM is what reaches it here.)
 #   test_mpi_run.sh SPLASH_CALIBRATE MPIEXEC
 set -euo pipefail
@@ -92,6 +92,39 @@ interrupt killed 3 2 kill-rank
 echo "rank 1 killed, resumed on two ranks: the same results folder"
 interrupt stopped 2 3 term
 echo "SIGTERM (a time limit), resumed on three ranks: the same results folder"
+
+# Packings the cache lacks are made over the ranks (two pours, four settlings on three ranks), and
+# rank 0 caches them: the same files, and the same results, as one process that made them itself.
+wet() {  # wet CACHE
+  cat <<EOT
+schema = "splash-campaign/1"
+name = "tiny-wet"
+[packing]
+width = 12.0
+fill_height = 6.0
+seed = [5, 6]
+[bed]
+Co = [10, 100]
+Omega = 0.01
+[impacts]
+Fr = [20, 40]
+theta_deg = [30]
+repeats = 2
+spread = 2.0
+[output]
+folder = "out"
+packing_cache = "$1"
+EOT
+}
+mkdir wet-one wet-three
+wet "$work/wet-one/packings" > wet-one/c.toml
+wet "$work/wet-three/packings" > wet-three/c.toml
+(cd wet-one && "$calibrate" run --threads 1 c.toml 2> run.log) || fail "wet, one process: $(cat wet-one/run.log)"
+(cd wet-three && "${mpi[@]}" -n 3 "$calibrate" run c.toml 2> run.log) || fail "wet, three ranks: $(cat wet-three/run.log)"
+grep -q "packing: 6 pours and settlings made on 3 ranks" wet-three/run.log || fail "wet, three ranks: $(cat wet-three/run.log)"
+diff -r wet-one/packings wet-three/packings || fail "the packings made over three ranks differ from one process's"
+for f in impacts.csv ejecta.csv; do cmp -s wet-one/out/$f wet-three/out/$f || fail "wet, three ranks: another $f"; done
+echo "packings made over three ranks: the same packing files and results as one process"
 
 # A folder that holds results, without --resume: refused by rank 0 alone, once, and no rank hangs.
 cd three
