@@ -97,7 +97,7 @@ def cost_model_fit():
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--inputs", default="tests/bench/cluster_scaling_inputs.json")
-    parser.add_argument("--ranks", type=int, nargs="+", default=[1, 16, 64, 256, 1024])
+    parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 16, 64, 256, 1024])
     args = parser.parse_args()
     with open(args.inputs) as f:
         inputs = json.load(f)
@@ -119,10 +119,10 @@ def main():
 
         def cold(r):
             return math.ceil(packings / r) * inputs["pour_seconds"] + math.ceil(wet / r) * inputs["settle_seconds"]
-        print(f"## {workload['name']}: {len(impacts)} impacts on {beds} beds, {work / 3600:.1f} h of a core; "
+        print(f"### {workload['name']}: {len(impacts)} impacts on {beds} beds, {work / 3600:.1f} h of a core; "
               f"making its packings ({packings} pours, {wet} wet beds settled) takes one rank {cold_one:.0f} s")
         print("| ranks | makespan, packings cached | efficiency | work / ranks | longest impact | broadcast | "
-              "rank 0 serving | bound | makespan, packings made first | efficiency |")
+              "rank 0 serving | largest lower bound | makespan, packings made first | efficiency |")
         print("|---|---|---|---|---|---|---|---|---|---|")
         t1 = simulate(impacts, beds, cached, 1, inputs)[0]
         t1_cold = simulate(impacts, beds, cold(1), 1, inputs)[0]
