@@ -2,6 +2,7 @@
 // results after an interruption (clean or torn) and with one or two threads.
 #include "campaign/progress.hpp"
 #include "campaign/runner.hpp"
+#include "cluster/launcher.hpp"
 
 #include <gtest/gtest.h>
 
@@ -382,6 +383,24 @@ TEST(CampaignRun, RecordsItsActiveRegionInRunToml) {
   const results::RunManifest manifest = results::read_manifest(folder.string());
   EXPECT_EQ(manifest.active_depth, 3.5);
   EXPECT_TRUE(manifest.absorbing_boundary);
+}
+
+TEST(ClusterLaunch, TellsARankOfAnMpiJobFromItsLaunchersVariables) {
+  // What Open MPI's mpirun and MPICH's or Slurm's PMI put in each rank's environment; none of them: one
+  // process (a build without MPI then runs alone, and refuses to run as one of several ranks).
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"}) unsetenv(name);
+  EXPECT_FALSE(cluster::mpi_launch().by_mpi);
+  setenv("OMPI_COMM_WORLD_SIZE", "4", 1);
+  EXPECT_TRUE(cluster::mpi_launch().by_mpi);
+  EXPECT_EQ(cluster::mpi_launch().ranks, 4);
+  unsetenv("OMPI_COMM_WORLD_SIZE");
+  setenv("PMI_SIZE", "1", 1);
+  EXPECT_EQ(cluster::mpi_launch().ranks, 1);
+  unsetenv("PMI_SIZE");
+  setenv("PMIX_RANK", "0", 1);  // PMIx says the rank, not the size
+  EXPECT_TRUE(cluster::mpi_launch().by_mpi);
+  EXPECT_FALSE(cluster::mpi_launch().ranks.has_value());
+  unsetenv("PMIX_RANK");
 }
 
 TEST(CampaignProgress, TimeLeftWeighsEachImpactByItsBedsCost) {

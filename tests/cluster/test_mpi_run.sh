@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # splash-calibrate under mpirun (docs/cluster.md): three ranks give the results folder of one process
 # with one thread, byte for byte; a rank killed mid-campaign and the job resumed on two ranks, and the
-# job stopped by SIGTERM (as a scheduler at its time limit) and resumed on three, give the same bytes
-# again; packings made over the ranks are one process's; a refused run is reported once. (A background job of a script ignores SIGINT, and mpirun
-# leaves it ignored: SIGTERM is what reaches it here.)
+# job of two ranks of two threads stopped by SIGTERM (as a scheduler at its time limit) and resumed on
+# three, give the same bytes again; packings made over the ranks are one process's; a refused run is
+# reported once. (A background job of a script ignores SIGINT, and mpirun leaves it ignored: SIGTERM is
+# what reaches it here.)
 #   test_mpi_run.sh SPLASH_CALIBRATE MPIEXEC
 set -euo pipefail
 calibrate="$1"
@@ -64,13 +65,14 @@ wait_for_ranks() {
   fail "the ranks in $1 did not end after the job"
 }
 
-# interrupt DIR RANKS RESUME_RANKS HOW: start the long campaign in DIR on RANKS ranks, interrupt it once
-# 40 impacts are written (HOW: "kill-rank" kills rank 1 with SIGKILL, "term" sends mpirun SIGTERM),
-# resume it on RESUME_RANKS and compare with one process.
+# interrupt DIR RANKS RESUME_RANKS HOW [OPTION ...]: start the long campaign in DIR on RANKS ranks (with
+# the run's OPTIONs), interrupt it once 40 impacts are written (HOW: "kill-rank" kills rank 1 with
+# SIGKILL, "term" sends mpirun SIGTERM), resume it on RESUME_RANKS and compare with one process.
 interrupt() {
   local dir="$1" ranks="$2" resume_ranks="$3" how="$4"
+  shift 4
   cd "$dir"
-  "${mpi[@]}" -n "$ranks" "$calibrate" run c.toml 2> run.log &
+  "${mpi[@]}" -n "$ranks" "$calibrate" run "$@" c.toml 2> run.log &
   local job=$!
   while (( $(impacts .) < 40 )); do kill -0 $job 2>/dev/null || fail "$dir: the job ended before it was interrupted: $(cat run.log)"; sleep 0.05; done
   if [[ $how == kill-rank ]]; then
@@ -90,8 +92,8 @@ interrupt() {
 }
 interrupt killed 3 2 kill-rank
 echo "rank 1 killed, resumed on two ranks: the same results folder"
-interrupt stopped 2 3 term
-echo "SIGTERM (a time limit), resumed on three ranks: the same results folder"
+interrupt stopped 2 3 term --threads 2
+echo "SIGTERM (a time limit) on two ranks of two threads, resumed on three ranks: the same results folder"
 
 # Packings the cache lacks are made over the ranks (two pours, four settlings on three ranks), and
 # rank 0 caches them: the same files, and the same results, as one process that made them itself.
