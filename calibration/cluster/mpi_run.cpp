@@ -87,7 +87,7 @@ std::string failure_text(campaign::FailureLatch& failure) {
 /// Rank 0: the results folder, the packings, the dispenser that its own threads and the other ranks
 /// take from, and every result written as it arrives.
 int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, const campaign::RunOptions& options,
-               int threads, const std::function<int(const campaign::RunSummary&)>& report) {
+               int threads, const std::function<int(const campaign::RunSummary&)>& report, bool& peers_told) {
   const auto started = std::chrono::steady_clock::now();
   std::optional<campaign::ResultsFolder> folder;
   std::vector<ImpactTask> pending;
@@ -100,6 +100,7 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
     state = cache_state(spec, pending);
   } catch (...) {
     for (int r = 1; r < session.ranks(); ++r) send_text("F", r, tag_setup);  // rank 0 reports why
+    peers_told = true;
     throw;
   }
   for (int r = 1; r < session.ranks(); ++r) send_text("K" + state, r, tag_setup);
@@ -206,6 +207,7 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
     error = std::current_exception();
   }
   for (int r = 1; r < session.ranks(); ++r) send_int(error ? 0 : status, r, tag_end);
+  peers_told = true;
   if (error) std::rethrow_exception(error);
   return status;
 }
@@ -311,8 +313,18 @@ int run_campaign_on_ranks(const MpiSession& session, const campaign::CampaignSpe
                           const campaign::RunOptions& options,
                           const std::function<int(const campaign::RunSummary&)>& report) {
   const int threads = threads_per_rank(options.threads);
-  if (session.rank() == 0) return coordinate(session, spec, options, threads, report);
-  return work(session, spec, options, threads);
+  bool peers_told = false;  // rank 0's error reached the other ranks, which then end by themselves
+  try {
+    if (session.rank() == 0) return coordinate(session, spec, options, threads, report, peers_told);
+    return work(session, spec, options, threads);
+  } catch (const std::exception& e) {
+    if (peers_told) throw;
+    // Anywhere else (a pour that fails on some rank, a packing rank 0 cannot cache) the other ranks
+    // would wait for this one for ever: say why, and end the job.
+    std::fprintf(stderr, "splash-calibrate: rank %d: %s; ending every rank\n", session.rank(), e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+    throw;
+  }
 }
 
 }  // namespace cluster

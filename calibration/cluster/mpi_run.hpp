@@ -35,9 +35,11 @@ class MpiSession {
 
 /// Runs `spec` over the session's ranks with `options` (threads per rank; 0: this node's cores shared
 /// among its ranks). On rank 0, `report` turns the run's summary into the exit status (and says what
-/// the run did), which every rank then returns. When rank 0 throws (bad input, a failed write, an
-/// impact's DEM error on any rank), the other ranks return 0 and rank 0's exception propagates: it
-/// alone reports the error.
+/// the run did), which every rank then returns. When rank 0 throws after telling the others (bad input,
+/// a failed write of results, an impact's DEM error on any rank), they return 0 and rank 0's exception
+/// propagates: it alone reports the error. An error that no other rank can hear of (a pour failing on
+/// some rank, a packing rank 0 cannot cache) is printed by its rank, which then ends the job
+/// (MPI_Abort, status 1).
 int run_campaign_on_ranks(const MpiSession& session, const campaign::CampaignSpec& spec,
                           const campaign::RunOptions& options,
                           const std::function<int(const campaign::RunSummary&)>& report);

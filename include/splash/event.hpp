@@ -168,6 +168,25 @@ struct EventMoments {
   Velocity momentum_out;        ///< E[momentum of the rebound and the ejecta]; the difference went into the bed
 };
 
+/// What a continuum code integrates of the splash, per impact (one impact, or the mean over impacts whose
+/// speeds follow a distribution), of the same families as EventMoments (before the energy bound): the
+/// rebound and the ejecta apart, so that a code can route each to its own phase. Masses are the
+/// impactor's, m (the ejecta's grains are counted at its mass, as the DEM's velocities are): velocities
+/// in sqrt(g d), momenta in m sqrt(g d), kinetic energies (1/2 m |v|^2) in m g d. Horizontal components
+/// along the impact's horizontal motion, vertical upwards.
+struct SplashMeans {
+  double rebound_probability = 0.0;
+  Velocity rebound_velocity;  ///< mean velocity of a rebounding grain, given a rebound
+  double ejecta_count = 0.0;  ///< mean number of ejected grains
+  Velocity ejecta_velocity;   ///< mean velocity of an ejected grain
+  Velocity rebound_momentum;  ///< the rebound's mean momentum per impact: rebound_probability * rebound_velocity
+  Velocity ejecta_momentum;   ///< the ejecta's mean summed momentum per impact: ejecta_count * ejecta_velocity
+  double rebound_energy = 0.0;  ///< the rebound's mean kinetic energy per impact, P E[|v|^2] / 2
+  double ejecta_energy = 0.0;   ///< the ejecta's mean summed kinetic energy per impact, E[N] E[|v|^2] / 2
+  Velocity impact_momentum;     ///< the impactor's mean momentum: (Fr cos theta, -Fr sin theta)
+  double impact_energy = 0.0;   ///< the impactor's mean kinetic energy, E[Fr^2] / 2
+};
+
 /// The families an impact's event is drawn from, as values for pdf, cdf, quantile, mean and variance
 /// (distributions.hpp): e; the rebound angle and the ejection angle as their parents' truncated
 /// normals, in radians, before their correlations (given e, or the speed, the centre moves by rho sd z,

@@ -88,6 +88,9 @@ struct UncertaintyBands {
 };
 
 class Bed;
+namespace detail {
+struct ImpactAverage;  // the moments' and means' shared sums (src/events/moments.cpp)
+}
 
 /// Errors of every evaluation below (rebound, ejecta, bed): splash::Error for an impossible input
 /// (non-finite, Fr < 0, theta outside (0, pi/2], Co < 0, Omega outside [0, 1)), naming the argument,
@@ -224,8 +227,21 @@ class SPLASH_API Bed {
   /// for a family with more than 1e-9 of its impacts above Fr = 1e4 (the largest Fr taken). Moments
   /// that overflow (a model file's values far beyond a fit's) throw Error rather than return.
   EventMoments moments(const ImpactSpeeds& fr, double theta) const;
+  /// The splash's means and fluxes per impact (SplashMeans) at one impact, from the same computation as
+  /// moments() (so as costly: tens of microseconds; tabulate them for a per-cell call). Same checks and
+  /// errors as moments().
+  SplashMeans means(double fr, double theta) const;
+  /// The same averaged over impacts at angle theta whose Froude numbers follow `fr`: per impact of the
+  /// distribution (the rebound's momentum is E[P v], not P E[v]). Same checks and errors as
+  /// moments(const ImpactSpeeds&, double).
+  SplashMeans means(const ImpactSpeeds& fr, double theta) const;
+  /// n impacts' means into `out` (n elements), as n scalar calls. Every element is checked first; on a
+  /// bad one this throws Error naming its index and writes nothing.
+  void means(std::size_t n, const double* fr, const double* theta, SplashMeans* out) const;
 
  private:
+  detail::ImpactAverage impact_average(double fr, double theta, double n_mean) const;
+  detail::ImpactAverage speeds_average(const ImpactSpeeds& fr, double theta) const;
   friend class Model;
   Bed(std::shared_ptr<const Model::Impl> model, double co, double omega, CohesionFactors factors, double fr_c);
   std::shared_ptr<const Model::Impl> model_;

@@ -202,6 +202,29 @@ SPLASH_C_API int32_t splash_bed_moments(const splash_bed* bed, double fr, double
 SPLASH_C_API int32_t splash_bed_moments_over(const splash_bed* bed, int32_t family, double a, double b, double theta,
                                              splash_moments* out);
 
+/* What a continuum code integrates of the splash, per impact (see splash::SplashMeans): the rebound and
+ * the ejecta apart. Velocities in sqrt(g d) (the rebound's given a rebound, the ejecta's per ejected
+ * grain); momenta per impact in m sqrt(g d) and kinetic energies per impact in m g d, m the impactor's
+ * mass; x along the impact's horizontal motion, z upwards. As costly as splash_bed_moments. */
+typedef struct splash_means {
+  double rebound_probability;
+  double rebound_vx, rebound_vz;
+  double ejecta_count;
+  double ejecta_vx, ejecta_vz;
+  double rebound_momentum_x, rebound_momentum_z; /* rebound_probability * rebound velocity */
+  double ejecta_momentum_x, ejecta_momentum_z;   /* ejecta_count * ejecta velocity */
+  double rebound_energy, ejecta_energy;          /* P E[|v|^2] / 2 and E[N] E[|v|^2] / 2 */
+  double impact_momentum_x, impact_momentum_z, impact_energy;
+} splash_means;
+SPLASH_C_API int32_t splash_bed_means(const splash_bed* bed, double fr, double theta, splash_means* out);
+/* The same averaged over impacts at angle theta whose Froude numbers follow the family, per impact. */
+SPLASH_C_API int32_t splash_bed_means_over(const splash_bed* bed, int32_t family, double a, double b, double theta,
+                                           splash_means* out);
+/* n impacts (fr[i], theta[i]) into out[0..n-1]; every element is checked first, and on a bad one the
+ * call fails naming its index and writes nothing. */
+SPLASH_C_API int32_t splash_bed_means_n(const splash_bed* bed, int64_t n, const double* fr, const double* theta,
+                                        splash_means* out);
+
 /* Dimensional helpers (SI in, dimensionless out): Fr = V / sqrt(g d); Co = 6 Gamma / (rho_p d^2 g). */
 SPLASH_C_API int32_t splash_froude_number(double speed_m_s, double diameter_m, double gravity_m_s2, double* fr);
 SPLASH_C_API int32_t splash_cohesion_number(double surface_tension_n_m, double density_kg_m3, double diameter_m,

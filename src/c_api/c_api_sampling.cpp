@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -33,6 +34,24 @@ void to_c(const splash::EventMoments& m, splash_moments& out) {
   out.momentum_in_z = m.momentum_in.z;
   out.momentum_out_x = m.momentum_out.x;
   out.momentum_out_z = m.momentum_out.z;
+}
+
+void to_c(const splash::SplashMeans& m, splash_means& out) {
+  out.rebound_probability = m.rebound_probability;
+  out.rebound_vx = m.rebound_velocity.x;
+  out.rebound_vz = m.rebound_velocity.z;
+  out.ejecta_count = m.ejecta_count;
+  out.ejecta_vx = m.ejecta_velocity.x;
+  out.ejecta_vz = m.ejecta_velocity.z;
+  out.rebound_momentum_x = m.rebound_momentum.x;
+  out.rebound_momentum_z = m.rebound_momentum.z;
+  out.ejecta_momentum_x = m.ejecta_momentum.x;
+  out.ejecta_momentum_z = m.ejecta_momentum.z;
+  out.rebound_energy = m.rebound_energy;
+  out.ejecta_energy = m.ejecta_energy;
+  out.impact_momentum_x = m.impact_momentum.x;
+  out.impact_momentum_z = m.impact_momentum.z;
+  out.impact_energy = m.impact_energy;
 }
 
 splash::ImpactSpeeds to_speeds(int32_t family, double a, double b) {
@@ -129,6 +148,27 @@ int32_t splash_bed_moments(const splash_bed* bed, double fr, double theta, splas
 int32_t splash_bed_moments_over(const splash_bed* bed, int32_t family, double a, double b, double theta,
                                 splash_moments* out) {
   return guarded([&] { to_c(require(bed, "bed").bed.moments(to_speeds(family, a, b), theta), require(out, "out")); });
+}
+
+int32_t splash_bed_means(const splash_bed* bed, double fr, double theta, splash_means* out) {
+  return guarded([&] { to_c(require(bed, "bed").bed.means(fr, theta), require(out, "out")); });
+}
+
+int32_t splash_bed_means_over(const splash_bed* bed, int32_t family, double a, double b, double theta,
+                              splash_means* out) {
+  return guarded([&] { to_c(require(bed, "bed").bed.means(to_speeds(family, a, b), theta), require(out, "out")); });
+}
+
+int32_t splash_bed_means_n(const splash_bed* bed, int64_t n, const double* fr, const double* theta, splash_means* out) {
+  return guarded([&]() -> void {
+    const splash_bed& b = require(bed, "bed");
+    require_count(n);
+    if (n == 0) return;
+    std::vector<splash::SplashMeans> means(static_cast<std::size_t>(n));
+    b.bed.means(means.size(), &require(fr, "fr"), &require(theta, "theta"), means.data());
+    splash_means* o = &require(out, "out");
+    for (std::size_t i = 0; i < means.size(); ++i) to_c(means[i], o[i]);
+  });
 }
 
 }  // extern "C"

@@ -16,6 +16,7 @@
 #include "validate.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace splash {
 namespace {
@@ -164,8 +165,12 @@ ImpactRaw impact_raw(const detail::ModelData& model, const detail::BedCovariates
   return r;
 }
 
+}  // namespace
+
+namespace detail {
+
 /// Accumulates impacts with weights (a quadrature over impact speeds), then gives their moments.
-struct Average {
+struct ImpactAverage {
   double weight = 0.0, probability = 0.0, count_mean = 0.0;
   ImpactRaw sum;
   void add(const ImpactRaw& r, double w) {
@@ -213,6 +218,24 @@ struct Average {
     return m;
   }
 
+  SplashMeans means() const {
+    SplashMeans m;
+    auto per = [](double x, double total) { return total > 0.0 ? x / total : 0.0; };
+    m.rebound_probability = probability / weight;
+    m.rebound_velocity = {per(sum.rebound_vx.m1, probability), per(sum.rebound_vz.m1, probability)};
+    m.ejecta_count = sum.count.m1 / weight;
+    m.ejecta_velocity = {per(sum.ejection_vx.m1, count_mean), per(sum.ejection_vz.m1, count_mean)};
+    m.rebound_momentum = {sum.rebound_vx.m1 / weight, sum.rebound_vz.m1 / weight};
+    m.ejecta_momentum = {sum.ejection_vx.m1 / weight, sum.ejection_vz.m1 / weight};
+    // |v|^2 = v_x^2 + v_z^2 of the rebound (e Fr times a direction), and the ejecta's E[speed^2].
+    m.rebound_energy = 0.5 * (sum.rebound_vx.m2 + sum.rebound_vz.m2) / weight;
+    m.ejecta_energy = 0.5 * sum.speed.m2 / weight;
+    m.impact_momentum = {sum.fr_cos / weight, -sum.fr_sin / weight};
+    m.impact_energy = 0.5 * sum.energy_in / weight;
+    require_finite(moments());
+    return m;
+  }
+
   /// Inputs within their bounds give finite moments for every fitted model; a model file's values
   /// far beyond any fit (a mean ln speed of 700) may not, and that is an error, not a result.
   static void require_finite(const EventMoments& m) {
@@ -227,6 +250,12 @@ struct Average {
     }
   }
 };
+
+}  // namespace detail
+
+namespace {
+
+using Average = detail::ImpactAverage;
 
 /// An impact-speed family in the variable where its density is smooth and falls fast: Fr = fr_of(x)
 /// for x in [lo, hi], with density proportional to density(x) (a normal's z, an exponential's t). In
@@ -281,15 +310,13 @@ detail::ImpactRaw detail::SplashKind::raw(const BedCovariates& bed, double fr, d
   return splash_impact_raw(model, bed, fr, theta, n_mean);
 }
 
-EventMoments Bed::moments(double fr, double theta) const {
-  detail::require_distributions(*model_);
-  const double n_mean = ejecta(fr, theta).n_ej;  // checks the inputs and applies the range policy
+detail::ImpactAverage Bed::impact_average(double fr, double theta, double n_mean) const {
   Average average;
   average.add(impact_raw(model_->data, {chi_, bond_}, fr, theta, n_mean), 1.0);
-  return average.moments();
+  return average;
 }
 
-EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
+detail::ImpactAverage Bed::speeds_average(const ImpactSpeeds& fr, double theta) const {
   detail::require_distributions(*model_);
   Model(model_).rebound(theta);  // checks the angle and applies the range policy to it
   if (const auto* t = std::get_if<TruncatedNormal>(&fr); t && !(t->lo >= 0.0)) {
@@ -319,7 +346,29 @@ EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const {
       average.add(impact_raw(model_->data, {chi_, bond_}, f, theta, n_mean), w * x.density(xi));
     });
   }
-  return average.moments();
+  return average;
+}
+
+EventMoments Bed::moments(double fr, double theta) const {
+  detail::require_distributions(*model_);
+  // ejecta() checks the inputs and applies the range policy.
+  return impact_average(fr, theta, ejecta(fr, theta).n_ej).moments();
+}
+
+EventMoments Bed::moments(const ImpactSpeeds& fr, double theta) const { return speeds_average(fr, theta).moments(); }
+
+SplashMeans Bed::means(double fr, double theta) const {
+  detail::require_distributions(*model_);
+  return impact_average(fr, theta, ejecta(fr, theta).n_ej).means();
+}
+
+SplashMeans Bed::means(const ImpactSpeeds& fr, double theta) const { return speeds_average(fr, theta).means(); }
+
+void Bed::means(std::size_t n, const double* fr, const double* theta, SplashMeans* out) const {
+  detail::require_distributions(*model_);
+  std::vector<double> n_mean(n);
+  ejecta(n, fr, theta, n_mean.data());  // checks every element, naming a bad one's index, before any is written
+  for (std::size_t i = 0; i < n; ++i) out[i] = impact_average(fr[i], theta[i], n_mean[i]).means();
 }
 
 }  // namespace splash

@@ -232,6 +232,26 @@ static void test_sampling(void) {
   CHECK(splash_bed_moments_over(bed, 7, 3.4, 0.3, 30 * deg, &mo) == SPLASH_ERROR_INVALID_ARGUMENT);
   CHECK(strstr(last_error(), "family = 7") != NULL);
 
+  /* The splash's means and fluxes per impact: the moments' means and momentum out, the rebound and the
+   * ejecta apart; over arrays the scalar calls; a bad element named and nothing written. */
+  splash_means me, batch[2];
+  CHECK(splash_bed_moments(bed, 40.0, 30 * deg, &mo) == SPLASH_OK);
+  CHECK(splash_bed_means(bed, 40.0, 30 * deg, &me) == SPLASH_OK);
+  CHECK_NEAR(me.ejecta_count, mo.ejecta_count_mean, 1e-12 * me.ejecta_count);
+  CHECK_NEAR(me.rebound_momentum_x + me.ejecta_momentum_x, mo.momentum_out_x, 1e-12 * 40.0);
+  CHECK_NEAR(me.rebound_momentum_z + me.ejecta_momentum_z, mo.momentum_out_z, 1e-12 * 40.0);
+  CHECK_NEAR((me.rebound_energy + me.ejecta_energy) / me.impact_energy, mo.energy_ratio, 1e-12);
+  CHECK_NEAR(me.impact_energy, 0.5 * 40.0 * 40.0, 1e-12);
+  const double mfr[2] = {40.0, 80.0}, mth[2] = {30 * deg, 10 * deg}, bad_th[2] = {30 * deg, -1.0};
+  CHECK(splash_bed_means_n(bed, 2, mfr, mth, batch) == SPLASH_OK);
+  CHECK(batch[0].ejecta_energy == me.ejecta_energy && batch[1].impact_energy == 0.5 * 80.0 * 80.0);
+  batch[0].ejecta_count = -1.0;
+  CHECK(splash_bed_means_n(bed, 2, mfr, bad_th, batch) == SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(last_error(), "theta[1]") != NULL && batch[0].ejecta_count == -1.0);
+  CHECK(splash_bed_means_n(bed, -1, mfr, mth, batch) == SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(splash_bed_means_over(bed, SPLASH_SPEEDS_EXPONENTIAL, 40.0, 0.0, 30 * deg, &me) == SPLASH_OK);
+  CHECK_NEAR(me.impact_energy, 40.0 * 40.0, 1e-6 * 1600.0); /* E[Fr^2] / 2 = mean^2 for an exponential */
+
   splash_model* means_only = NULL;
   splash_bed* plain = NULL;
   CHECK(splash_model_open("beladjine2007", SPLASH_RANGE_EXTRAPOLATE, &means_only) == SPLASH_OK);

@@ -125,6 +125,8 @@ bool check_impact(const splash::Model& model, const splash::Bed& bed, double fr,
   constexpr int events = 100000;
   splash::Generator g(seed);
   Tally rebound, e, rebound_angle, rebound_vz, count, speed, angle, vx, vz;
+  // Per impact, what SplashMeans gives: the rebound's and the ejecta's momenta and kinetic energies.
+  Tally rebound_px, rebound_pz, ejecta_px, ejecta_pz, rebound_energy, ejecta_energy;
   int limited = 0;
   // COMSALT's families have no rise cut.
   const double min_ejecta_vz = model.event_laws() ? bed.families(fr, theta).min_ejecta_vz : 0.0;
@@ -139,16 +141,26 @@ bool check_impact(const splash::Model& model, const splash::Bed& bed, double fr,
       rebound_vz.add(ev.rebound_velocity.z);
       energy += ev.e * ev.e * fr * fr;
     }
+    rebound_px.add(ev.rebound ? ev.rebound_velocity.x : 0.0);
+    rebound_pz.add(ev.rebound ? ev.rebound_velocity.z : 0.0);
+    rebound_energy.add(0.5 * energy);
     count.add(static_cast<double>(ev.ejecta.size()));
+    double px = 0.0, pz = 0.0, ejected = 0.0;
     for (const auto& v : ev.ejecta) {
       const double s2 = v.x * v.x + v.z * v.z;
       speed.add(std::sqrt(s2));
       angle.add(std::atan2(v.z, v.x));
       vx.add(v.x);
       vz.add(v.z);
+      px += v.x;
+      pz += v.z;
+      ejected += 0.5 * s2;
       energy += s2;
       EXPECT_GE(v.z, min_ejecta_vz) << "event " << i << ": an ejectum that cannot rise";
     }
+    ejecta_px.add(px);
+    ejecta_pz.add(pz);
+    ejecta_energy.add(ejected);
     EXPECT_LE(energy, fr * fr * (1.0 + 1e-12)) << "event " << i << " carries more energy than the impact";
   }
   if (!model.comsalt_laws() && limited > events / 1000) return false;
@@ -167,6 +179,15 @@ bool check_impact(const splash::Model& model, const splash::Bed& bed, double fr,
   expect_variance(count, m.ejecta_count, "ejecta count");
   expect_variance(speed, m.ejection_speed, "ejection speed");
   expect_variance(angle, m.ejection_angle, "ejection angle");
+  // The fluxes per impact, with the sample's own standard errors.
+  const splash::SplashMeans means = bed.means(fr, theta);
+  auto expect_flux = [](const Tally& t, double mean, const char* what) { expect_mean(t, {mean, t.variance().first}, what); };
+  expect_flux(rebound_px, means.rebound_momentum.x, "rebound momentum x");
+  expect_flux(rebound_pz, means.rebound_momentum.z, "rebound momentum z");
+  expect_flux(ejecta_px, means.ejecta_momentum.x, "ejecta momentum x");
+  expect_flux(ejecta_pz, means.ejecta_momentum.z, "ejecta momentum z");
+  expect_flux(rebound_energy, means.rebound_energy, "rebound energy");
+  expect_flux(ejecta_energy, means.ejecta_energy, "ejecta energy");
   return true;
 }
 
@@ -439,6 +460,71 @@ TEST(Event, ThreadsWithAGeneratorEachDrawWhatTheyWouldAlone) {
   EXPECT_NE(parallel[0].ejecta_vx, parallel[1].ejecta_vx);
 }
 
+TEST(Event, MeansAreTheMomentsMeansAndTheirFluxes) {
+  // SplashMeans against EventMoments of the same impact: the means are the moments' (the same sums),
+  // the momenta their products, the momenta together the moments' momentum out, the energies together
+  // the moments' energy ratio; the rebound's energy from its velocity moments (quadrature over the
+  // rebound angle) equals P Fr^2 E[e^2] / 2 from e's closed forms.
+  for (const auto& model : models_with_distributions()) {
+    SCOPED_TRACE(model.name());
+    const splash::Bed bed = model.with_range_policy(splash::RangePolicy::extrapolate).bed(0.0, 0.0);
+    for (const auto& [fr, theta] : {std::pair{40.0, 12.0 * deg}, std::pair{90.0, 35.0 * deg}}) {
+      const splash::EventMoments m = bed.moments(fr, theta);
+      const splash::SplashMeans a = bed.means(fr, theta);
+      const double p = m.rebound_probability, n = m.ejecta_count.mean;
+      EXPECT_DOUBLE_EQ(a.rebound_probability, p);
+      EXPECT_DOUBLE_EQ(a.rebound_velocity.x, m.rebound_vx.mean);
+      EXPECT_DOUBLE_EQ(a.rebound_velocity.z, m.rebound_vz.mean);
+      EXPECT_DOUBLE_EQ(a.ejecta_count, n);
+      EXPECT_DOUBLE_EQ(a.ejecta_velocity.x, m.ejection_vx.mean);
+      EXPECT_DOUBLE_EQ(a.ejecta_velocity.z, m.ejection_vz.mean);
+      EXPECT_NEAR(a.rebound_momentum.x, p * m.rebound_vx.mean, 1e-12 * fr);
+      EXPECT_NEAR(a.ejecta_momentum.z, n * m.ejection_vz.mean, 1e-12 * fr);
+      EXPECT_NEAR(a.rebound_momentum.x + a.ejecta_momentum.x, m.momentum_out.x, 1e-12 * fr);
+      EXPECT_NEAR(a.rebound_momentum.z + a.ejecta_momentum.z, m.momentum_out.z, 1e-12 * fr);
+      EXPECT_DOUBLE_EQ(a.impact_energy, 0.5 * fr * fr);
+      EXPECT_DOUBLE_EQ(a.impact_momentum.x, m.momentum_in.x);
+      EXPECT_NEAR((a.rebound_energy + a.ejecta_energy) / a.impact_energy, m.energy_ratio, 1e-12);
+      const double e2 = m.e.variance + m.e.mean * m.e.mean;
+      EXPECT_NEAR(a.rebound_energy, 0.5 * p * fr * fr * e2, 1e-6 * a.rebound_energy);
+      EXPECT_LT(a.rebound_energy + a.ejecta_energy, a.impact_energy);  // the bed takes the rest
+    }
+  }
+}
+
+TEST(Event, MeansOverArraysAreTheScalarCallsAndCheckEveryElementFirst) {
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  const double fr[] = {30.0, 60.0, 90.0}, theta[] = {10.0 * deg, 20.0 * deg, 40.0 * deg};
+  splash::SplashMeans out[3];
+  bed.means(3, fr, theta, out);
+  for (int i = 0; i < 3; ++i) {
+    const splash::SplashMeans one = bed.means(fr[i], theta[i]);
+    EXPECT_EQ(out[i].ejecta_energy, one.ejecta_energy);
+    EXPECT_EQ(out[i].rebound_momentum.x, one.rebound_momentum.x);
+  }
+  const double bad_theta[] = {10.0 * deg, 2.0, 40.0 * deg};  // 2 rad is beyond pi/2
+  splash::SplashMeans untouched[3];
+  untouched[0].ejecta_count = -1.0;
+  try {
+    bed.means(3, fr, bad_theta, untouched);
+    ADD_FAILURE() << "theta = 2 rad was taken";
+  } catch (const splash::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("theta[1]"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(untouched[0].ejecta_count, -1.0) << "an element was written before the bad one was found";
+}
+
+TEST(Event, MeansOverANarrowSpeedDistributionAreThoseOfItsCentre) {
+  const splash::Bed bed = test_event_model().bed(0.0, 0.0);
+  const splash::SplashMeans one = bed.means(30.0, 25.0 * deg);
+  const splash::SplashMeans avg = bed.means(splash::TruncatedNormal{30.0, 1e-4, 0.0, 1e9}, 25.0 * deg);
+  EXPECT_NEAR(avg.rebound_momentum.x, one.rebound_momentum.x, 1e-5);
+  EXPECT_NEAR(avg.ejecta_momentum.z, one.ejecta_momentum.z, 1e-5);
+  EXPECT_NEAR(avg.rebound_energy, one.rebound_energy, 1e-3);
+  EXPECT_NEAR(avg.ejecta_energy, one.ejecta_energy, 1e-3);
+  EXPECT_NEAR(avg.impact_energy, one.impact_energy, 1e-3);
+}
+
 TEST(Event, MomentsOverANarrowSpeedDistributionAreThoseOfItsCentre) {
   // A truncated normal of sd 1e-4 around Fr = 30: the averaged moments must equal the one-impact moments.
   const splash::Bed bed = test_event_model().bed(0.0, 0.0);
@@ -459,17 +545,30 @@ TEST(Event, MomentsOverASpeedDistributionMatchSampledImpacts) {
   const splash::LogNormal speeds{std::log(50.0), 0.3};
   const double theta = 15.0 * deg;
   const splash::EventMoments m = bed.moments(speeds, theta);
+  const splash::SplashMeans means = bed.means(speeds, theta);
   splash::Generator g(9);
-  Tally count, e, vz;
+  Tally count, e, vz, rebound_px, ejecta_energy, impact_energy;
   for (int i = 0; i < 200000; ++i) {
-    const splash::SplashEvent ev = bed.sample(splash::sample(speeds, g), theta, g);
+    const double fr = splash::sample(speeds, g);
+    const splash::SplashEvent ev = bed.sample(fr, theta, g);
     count.add(static_cast<double>(ev.ejecta.size()));
     if (ev.rebound) e.add(ev.e);
-    for (const auto& v : ev.ejecta) vz.add(v.z);
+    rebound_px.add(ev.rebound ? ev.rebound_velocity.x : 0.0);
+    double energy = 0.0;
+    for (const auto& v : ev.ejecta) {
+      vz.add(v.z);
+      energy += 0.5 * (v.x * v.x + v.z * v.z);
+    }
+    ejecta_energy.add(energy);
+    impact_energy.add(0.5 * fr * fr);
   }
   expect_mean(count, m.ejecta_count, "ejecta count");
   expect_mean(e, m.e, "e");
   expect_mean(vz, m.ejection_vz, "ejection v_z");
+  // The means per impact of the population: E[P v_x], not P E[v_x] at the mean speed.
+  expect_mean(rebound_px, {means.rebound_momentum.x, rebound_px.variance().first}, "rebound momentum x");
+  expect_mean(ejecta_energy, {means.ejecta_energy, ejecta_energy.variance().first}, "ejecta energy");
+  expect_mean(impact_energy, {means.impact_energy, impact_energy.variance().first}, "impact energy");
 }
 
 /// The count's mean and variance, the rebound probability and e's mean per rebound over impacts whose
