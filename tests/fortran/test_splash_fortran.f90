@@ -98,6 +98,7 @@ contains
     type(splash_bed_t) :: dry_bed, plain_bed
     type(splash_generator_t) :: g1, g2, stream
     type(splash_moments_t) :: m
+    type(splash_means_t) :: one, many(3)
     real(c_double) :: frs(n), thetas(n), vx(n), vz(n), vx2(n), vz2(n), energy, n_mean
     real(c_double), allocatable :: ex(:), ez(:), ex2(:), ez2(:)
     logical :: reb(n), reb2(n), has, bounded
@@ -133,6 +134,24 @@ contains
     call check(abs(m%ejecta_count_mean - n_mean) < 1e-12_c_double * n_mean, "moments' count = Eq. 10's N_ej")
     call check(splash_bed_moments_over(dry_bed, SPLASH_SPEEDS_EXPONENTIAL, 30.0_c_double, 0.0_c_double, pi / 6, m) &
                == SPLASH_OK .and. m%energy_ratio > 0 .and. m%energy_ratio < 1, "moments over exponential speeds")
+    ! The splash's means and fluxes: the moments' count and momentum out, the rebound and the ejecta
+    ! apart; over an array, the scalar calls; arrays of other sizes refused.
+    call check(splash_bed_moments(dry_bed, 40.0_c_double, pi / 6, m) == SPLASH_OK, "moments again")
+    call check(splash_bed_means(dry_bed, 40.0_c_double, pi / 6, one) == SPLASH_OK, "means")
+    call check(abs(one%ejecta_count - m%ejecta_count_mean) < 1e-12_c_double * one%ejecta_count, "means' count")
+    call check(abs(one%rebound_momentum_x + one%ejecta_momentum_x - m%momentum_out_x) < 1e-10_c_double, &
+               "rebound and ejecta momenta = momentum out")
+    call check(abs((one%rebound_energy + one%ejecta_energy) / one%impact_energy - m%energy_ratio) < 1e-12_c_double, &
+               "rebound and ejecta energies = energy ratio")
+    call check(splash_bed_means(dry_bed, [20.0_c_double, 40.0_c_double, 60.0_c_double], [pi / 6, pi / 6, pi / 6], &
+                                many) == SPLASH_OK, "means over an array")
+    call check(many(2)%ejecta_energy == one%ejecta_energy .and. many(3)%impact_energy == 1800, "array = scalar calls")
+    call check(splash_bed_means(dry_bed, [20.0_c_double, 40.0_c_double], [pi / 6, pi / 6], many) == &
+               SPLASH_ERROR_INVALID_ARGUMENT, "means: arrays of other sizes refused")
+    call check(index(splash_error_message(), "splash_bed_means: the arrays fr, theta, means must each have 2") > 0, &
+               "means: the size error's message")
+    call check(splash_bed_means_over(dry_bed, SPLASH_SPEEDS_EXPONENTIAL, 30.0_c_double, 0.0_c_double, pi / 6, one) &
+               == SPLASH_OK .and. abs(one%impact_energy - 900) < 1e-6_c_double * 900, "means over exponential speeds")
     call check(splash_generator_split(g1, stream) == SPLASH_OK, "split a generator")
 
     call check(splash_open(means_only, "beladjine2007", SPLASH_RANGE_EXTRAPOLATE) == SPLASH_OK, "open beladjine2007")

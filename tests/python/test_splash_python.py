@@ -96,6 +96,26 @@ class NumpyArrays(unittest.TestCase):
         over = bed.moments_over("lognormal", [3.0, 3.4], 0.3, radians(30))
         self.assertEqual(over["ejecta_count_mean"][1], bed.moments_over("lognormal", 3.4, 0.3, radians(30))["ejecta_count_mean"])
 
+    def test_means_over_arrays_are_the_scalar_calls_and_the_moments(self):
+        # One library call for an array (splash_bed_means_n): each element as its scalar call, the count
+        # the moments', the momenta of rebound and ejecta together the moments' momentum out.
+        bed = splash.Model("dem2d-moist").bed(10.0, 0.01)
+        fr = np.array([[20.0, 40.0], [60.0, 80.0]])
+        table = bed.means(fr, radians(30))
+        self.assertEqual(table["ejecta_energy"].shape, (2, 2))
+        one = bed.means(60.0, radians(30))
+        self.assertIsInstance(one["ejecta_energy"], float)
+        self.assertEqual(table["ejecta_energy"][1, 0], one["ejecta_energy"])
+        m = bed.moments(60.0, radians(30))
+        self.assertAlmostEqual(one["ejecta_count"], m["ejecta_count_mean"], places=12)
+        self.assertAlmostEqual(one["rebound_momentum_x"] + one["ejecta_momentum_x"], m["momentum_out_x"], places=10)
+        self.assertAlmostEqual((one["rebound_energy"] + one["ejecta_energy"]) / one["impact_energy"], m["energy_ratio"],
+                               places=12)
+        with self.assertRaisesRegex(splash.SplashError, r"theta\[1\]"):
+            bed.means([40.0, 40.0], [radians(30), 2.0])
+        over = bed.means_over("exponential", 40.0, 0.0, radians(30))
+        self.assertAlmostEqual(over["impact_energy"], 1600.0, delta=1e-3)  # E[Fr^2] / 2 = mean^2
+
     def test_version_and_reprs_name_what_they_are(self):
         self.assertRegex(splash.__version__, r"^[0-9]+\.[0-9]+\.[0-9]+$")
         self.assertEqual(splash.__version__, splash.version())

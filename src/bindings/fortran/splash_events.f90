@@ -1,5 +1,5 @@
 ! Fortran interface to the splash events of the runtime library (include/splash/splash.h, "Splash
-! events"): generators, batched sampling, moments. A companion of module `splash` (whose model and bed
+! events"): generators, batched sampling, moments and means. A companion of module `splash` (whose model and bed
 ! types it takes), over the C API through iso_c_binding. Velocities are in units of sqrt(g d), x along
 ! the impact's horizontal motion, z up; angles in radians. Every function returns a status as in module
 ! `splash` (splash_error_message() says what was wrong). Documented in docs/hosts/fortran.md.
@@ -33,8 +33,27 @@ module splash_events
     real(c_double) :: momentum_in_x = 0, momentum_in_z = 0, momentum_out_x = 0, momentum_out_z = 0
   end type
 
+  !> What a continuum code integrates of the splash, per impact (splash_means of splash.h): the rebound's
+  !> velocity given a rebound, the ejecta's per ejected grain (sqrt(g d)); per impact, the rebound's and
+  !> the ejecta's momenta (m sqrt(g d)) and kinetic energies (m g d), m the impactor's mass.
+  type, public, bind(C) :: splash_means_t
+    real(c_double) :: rebound_probability = 0
+    real(c_double) :: rebound_vx = 0, rebound_vz = 0
+    real(c_double) :: ejecta_count = 0
+    real(c_double) :: ejecta_vx = 0, ejecta_vz = 0
+    real(c_double) :: rebound_momentum_x = 0, rebound_momentum_z = 0
+    real(c_double) :: ejecta_momentum_x = 0, ejecta_momentum_z = 0
+    real(c_double) :: rebound_energy = 0, ejecta_energy = 0
+    real(c_double) :: impact_momentum_x = 0, impact_momentum_z = 0, impact_energy = 0
+  end type
+
   public :: splash_generator_open, splash_generator_close, splash_generator_split, splash_has_distributions
-  public :: splash_bed_sample, splash_bed_moments, splash_bed_moments_over
+  public :: splash_bed_sample, splash_bed_moments, splash_bed_moments_over, splash_bed_means, splash_bed_means_over
+
+  !> The splash's means and fluxes: one impact, or arrays of impacts (one library call).
+  interface splash_bed_means
+    module procedure means_scalar, means_array
+  end interface
 
   interface  ! the C API, as declared in splash.h
     function c_generator_open(seed, generator) bind(C, name="splash_generator_open") result(s)
@@ -86,6 +105,23 @@ module splash_events
       integer(c_int32_t), value :: family
       real(c_double), value :: a, b, theta
       type(splash_moments_t), intent(out) :: out
+      integer(c_int32_t) :: s
+    end function
+    function c_bed_means_n(bed, n, fr, theta, out) bind(C, name="splash_bed_means_n") result(s)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t, splash_means_t
+      type(c_ptr), value :: bed
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: fr(*), theta(*)
+      type(splash_means_t), intent(inout) :: out(*)  ! written by C; inout: an assumed-size intent(out)
+                                                     ! may not have a type with default values
+      integer(c_int32_t) :: s
+    end function
+    function c_bed_means_over(bed, family, a, b, theta, out) bind(C, name="splash_bed_means_over") result(s)
+      import :: c_ptr, c_double, c_int32_t, splash_means_t
+      type(c_ptr), value :: bed
+      integer(c_int32_t), value :: family
+      real(c_double), value :: a, b, theta
+      type(splash_means_t), intent(out) :: out
       integer(c_int32_t) :: s
     end function
   end interface
@@ -178,6 +214,39 @@ contains
     type(splash_moments_t), intent(out) :: moments
     integer(c_int32_t) :: status
     status = c_bed_moments_over(bed%handle, family, a, b, theta, moments)
+  end function
+
+  function means_scalar(bed, fr, theta, means) result(status)
+    type(splash_bed_t), intent(in) :: bed
+    real(c_double), intent(in) :: fr, theta
+    type(splash_means_t), intent(out) :: means
+    integer(c_int32_t) :: status
+    type(splash_means_t) :: one(1)
+    status = c_bed_means_n(bed%handle, 1_c_int64_t, [fr], [theta], one)
+    means = one(1)
+  end function
+
+  function means_array(bed, fr, theta, means) result(status)
+    type(splash_bed_t), intent(in) :: bed
+    real(c_double), intent(in) :: fr(:), theta(:)
+    type(splash_means_t), intent(out) :: means(:)
+    integer(c_int32_t) :: status
+    if (size(theta) /= size(fr) .or. size(means) /= size(fr)) then
+      status = splash_size_mismatch("splash_bed_means", "fr, theta, means", size(fr))
+      return
+    end if
+    status = c_bed_means_n(bed%handle, int(size(fr), c_int64_t), fr, theta, means)
+  end function
+
+  !> The splash's means and fluxes per impact over impacts at angle theta whose Froude numbers follow
+  !> `family` (as splash_bed_moments_over).
+  function splash_bed_means_over(bed, family, a, b, theta, means) result(status)
+    type(splash_bed_t), intent(in) :: bed
+    integer(c_int32_t), intent(in) :: family
+    real(c_double), intent(in) :: a, b, theta
+    type(splash_means_t), intent(out) :: means
+    integer(c_int32_t) :: status
+    status = c_bed_means_over(bed%handle, family, a, b, theta, means)
   end function
 
 end module splash_events

@@ -487,6 +487,46 @@ class Bed:
         """
         return _broadcast_dicts(lambda f, t: _events.moments(self._handle, f, t), fr, theta)
 
+    def means(self, fr: npt.ArrayLike, theta: npt.ArrayLike) -> MomentsDict:
+        """What a continuum code integrates of the splash, per impact (docs/distributions.md, "Means").
+
+        Parameters
+        ----------
+        fr, theta : array_like
+            As in :meth:`ejecta`, broadcast; arrays go to the library in one call.
+
+        Returns
+        -------
+        dict
+            ``rebound_probability``; ``rebound_vx``, ``rebound_vz`` (given a rebound) and ``ejecta_vx``,
+            ``ejecta_vz`` (per ejected grain), sqrt(g d); ``ejecta_count``; per impact, the rebound's
+            and the ejecta's momenta ``rebound_momentum_x``, ``_z``, ``ejecta_momentum_x``, ``_z``
+            (m sqrt(g d)) and kinetic energies ``rebound_energy``, ``ejecta_energy`` (m g d), and the
+            impactor's ``impact_momentum_x``, ``_z`` and ``impact_energy``: each a float for scalar
+            inputs, else an array of their broadcast shape.
+
+        Raises
+        ------
+        SplashError
+            For a model without ``[distributions]``, or a bad input (naming its flat index).
+        """
+        shape = np.broadcast(np.asarray(fr), np.asarray(theta)).shape  # _arrays gives at least 1-d
+        fr, theta = _arrays(fr, theta)
+        rows = _events.means(self._handle, fr.ravel(), theta.ravel())
+        if shape == ():
+            return {name: float(rows[0, k]) for k, name in enumerate(_events._MEAN_FIELDS)}
+        return {name: rows[:, k].reshape(shape) for k, name in enumerate(_events._MEAN_FIELDS)}
+
+    def means_over(self, speeds: str, a: npt.ArrayLike, b: npt.ArrayLike, theta: npt.ArrayLike) -> MomentsDict:
+        """:meth:`means` per impact over impacts whose speeds follow a family (as :meth:`moments_over`).
+
+        Returns
+        -------
+        dict
+            As :meth:`means`: E[P v] and E[N v] of the population, not products at its mean speed.
+        """
+        return _broadcast_dicts(lambda x, y, t: _events.means_over(self._handle, speeds, x, y, t), a, b, theta)
+
     def moments_over(self, speeds: str, a: npt.ArrayLike, b: npt.ArrayLike, theta: npt.ArrayLike) -> MomentsDict:
         """The moments averaged over impact speeds.
 

@@ -1,4 +1,4 @@
-"""Splash events over the C API: generators, batched sampling into numpy arrays, moments."""
+"""Splash events over the C API: generators, batched sampling into numpy arrays, moments and means."""
 from __future__ import annotations
 
 import ctypes
@@ -26,6 +26,16 @@ class _Moments(ctypes.Structure):
     _fields_ = [(name, ctypes.c_double) for name in _MOMENT_FIELDS]
 
 
+# splash_means of splash.h, in its order.
+_MEAN_FIELDS = ["rebound_probability", "rebound_vx", "rebound_vz", "ejecta_count", "ejecta_vx", "ejecta_vz",
+                "rebound_momentum_x", "rebound_momentum_z", "ejecta_momentum_x", "ejecta_momentum_z",
+                "rebound_energy", "ejecta_energy", "impact_momentum_x", "impact_momentum_z", "impact_energy"]
+
+
+class _Means(ctypes.Structure):
+    _fields_ = [(name, ctypes.c_double) for name in _MEAN_FIELDS]
+
+
 _generator_open = _declare("splash_generator_open", ctypes.c_uint64, ctypes.POINTER(_vp))
 _generator_free = _declare("splash_generator_free", _vp)
 _generator_split = _declare("splash_generator_split", _vp, ctypes.POINTER(_vp))
@@ -35,6 +45,9 @@ _sample_n = _declare("splash_bed_sample_n", _vp, _vp, ctypes.c_int64, _double_p,
 _moments = _declare("splash_bed_moments", _vp, ctypes.c_double, ctypes.c_double, ctypes.POINTER(_Moments))
 _moments_over = _declare("splash_bed_moments_over", _vp, ctypes.c_int32, ctypes.c_double, ctypes.c_double,
                          ctypes.c_double, ctypes.POINTER(_Moments))
+_means_n = _declare("splash_bed_means_n", _vp, ctypes.c_int64, _double_p, _double_p, ctypes.POINTER(_Means))
+_means_over = _declare("splash_bed_means_over", _vp, ctypes.c_int32, ctypes.c_double, ctypes.c_double,
+                       ctypes.c_double, ctypes.POINTER(_Means))
 
 
 class Generator:
@@ -145,9 +158,27 @@ def moments(bed_handle, fr, theta):
     return _as_dict(m)
 
 
-def moments_over(bed_handle, speeds, a, b, theta):
+def _speeds_family(speeds):
     if speeds not in SPEEDS:
         raise SplashError(1, f"speeds {speeds!r}: expected one of {', '.join(SPEEDS)}")
+    return SPEEDS[speeds]
+
+
+def moments_over(bed_handle, speeds, a, b, theta):
     m = _Moments()
-    _check(_moments_over(bed_handle, SPEEDS[speeds], a, b, theta, ctypes.byref(m)))
+    _check(_moments_over(bed_handle, _speeds_family(speeds), a, b, theta, ctypes.byref(m)))
     return _as_dict(m)
+
+
+def means(bed_handle, fr, theta):
+    """Means of flat float64 arrays fr, theta: one call into the library, an (n, 15) array of doubles
+    that splash_means rows fill in place."""
+    out = np.empty((fr.size, len(_MEAN_FIELDS)))
+    _check(_means_n(bed_handle, fr.size, _ptr(fr), _ptr(theta), out.ctypes.data_as(ctypes.POINTER(_Means))))
+    return out
+
+
+def means_over(bed_handle, speeds, a, b, theta):
+    m = _Means()
+    _check(_means_over(bed_handle, _speeds_family(speeds), a, b, theta, ctypes.byref(m)))
+    return {name: getattr(m, name) for name in _MEAN_FIELDS}
