@@ -1,6 +1,7 @@
-"""Python package speed (issue: Hosts): N_ej over 1e6 impacts by one vectorised call, on one bed and
-with a bed of its own for every impact, against a Python loop over the scalar call. Prints medians of
-5 repeats and the ratios.
+"""Python package speed: N_ej over 1e6 impacts by one vectorised call, on one bed and with a bed of
+its own for every impact, against a Python loop over the scalar call; and one scalar call (a float
+Fr and theta: the C scalar path) of Bed.ejecta, Bed.rebound and Model.ejecta, the per-impact call of a
+host's time step. Prints medians of 5 repeats and the ratios.
 
     PYTHONPATH=PREFIX/lib/python3/dist-packages python3 tests/bench/bench_python.py [--loop-impacts N]
 
@@ -50,6 +51,16 @@ def main():
           f"{looped / vectorised:.0f} times faster")
     print(f"  one vectorised call, a bed per impact: {varying * 1e3:7.1f} ms ({n / varying:.3g} impacts/s), "
           f"{looped / varying:.0f} times faster")
+    bed = model.bed(100.0, 0.01)
+    calls = 100_000
+    a, t = 60.0, math.radians(20)
+    for name, call in [("Bed.ejecta(60.0, theta)", lambda: bed.ejecta(a, t)),
+                       ("Bed.rebound(60.0, theta)", lambda: bed.rebound(a, t)),
+                       ("Model.ejecta(60.0, theta, 100.0, 0.01)", lambda: model.ejecta(a, t, 100.0, 0.01))]:
+        def repeat():
+            for _ in range(calls):
+                call()
+        print(f"one scalar call, {name}: {median_seconds(repeat) / calls * 1e6:.2f} us")
 
 
 if __name__ == "__main__":

@@ -83,7 +83,8 @@ class NumpyArrays(unittest.TestCase):
             value = model.ejecta(150.0, radians(10), 1.0, 0.01)
         self.assertIsInstance(value, float)
         self.assertEqual([w.category for w in caught], [splash.SplashRangeWarning])
-        self.assertIn("Fr[0] = 150 is outside the calibrated range [10, 120] of model 'dem2d-moist'", str(caught[0].message))
+        # A scalar call takes the C scalar path, whose messages name no index.
+        self.assertIn("Fr = 150 is outside the calibrated range [10, 120] of model 'dem2d-moist'", str(caught[0].message))
         self.assertEqual(caught[0].filename, __file__)  # attributed to the caller, not to the package
 
     def test_moments_broadcast_like_the_means(self):
@@ -95,6 +96,25 @@ class NumpyArrays(unittest.TestCase):
         self.assertIsInstance(bed.moments(60.0, radians(30))["e_mean"], float)
         over = bed.moments_over("lognormal", [3.0, 3.4], 0.3, radians(30))
         self.assertEqual(over["ejecta_count_mean"][1], bed.moments_over("lognormal", 3.4, 0.3, radians(30))["ejecta_count_mean"])
+
+    def test_scalar_calls_take_the_c_scalar_path_with_the_arrays_bits(self):
+        # Floats and ints (Python's or numpy's) go straight to the C scalar functions: the same bits as
+        # a one-element array, a float back, and errors naming the argument without an index.
+        model = splash.Model("ralaiarisoa2022")
+        bed = model.bed(100.0, 0.01)
+        theta = radians(20)
+        self.assertEqual(bed.ejecta(60.0, theta), bed.ejecta(np.array([60.0]), theta)[0])
+        self.assertEqual(bed.ejecta(np.float64(60.0), theta), bed.ejecta(60, theta))
+        self.assertIsInstance(bed.ejecta(60, theta), float)
+        e, e_z = bed.rebound(60.0, theta)
+        arrays = bed.rebound(np.array([60.0]), theta)
+        self.assertEqual((e, e_z), (arrays[0][0], arrays[1][0]))
+        self.assertIsInstance(e_z, float)
+        self.assertEqual(model.ejecta(60.0, theta, 100.0, 0.01), bed.ejecta(60.0, theta))
+        with self.assertRaisesRegex(splash.SplashError, r"^theta = 3 is invalid"):
+            bed.ejecta(60.0, 3.0)
+        with self.assertRaisesRegex(splash.SplashError, r"theta\[0\] = 3 is invalid"):
+            bed.ejecta([60.0], 3.0)
 
     def test_means_over_arrays_are_the_scalar_calls_and_the_moments(self):
         # One library call for an array (splash_bed_means_n): each element as its scalar call, the count

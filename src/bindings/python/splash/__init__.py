@@ -34,7 +34,8 @@ from . import _events
 from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError, _POLICIES, _EjectaResult,
                     _WarningHandler, _set_warning_handler,
                     _UncertaintyBands, _arrays, _bands_at, _has_bands,
-                    _bed_ejecta_n, _bed_free, _bed_rebound_n, _bed_open, _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one,
+                    _bed_ejecta_n, _bed_ejecta_one, _bed_free, _bed_rebound_n, _bed_rebound_one, _bed_open,
+                    _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one, _NUMBER, _ReboundPair,
                     _froude, _lib, _model_count, _model_free, _model_name, _model_name_at, _model_open, _ptr,
                     _rebound_n, _string, _vp)
 from ._events import Events, Generator, SPEEDS
@@ -47,6 +48,7 @@ __all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "SplashRangeWar
 FloatOrArray = Union[float, np.ndarray]
 """A float for scalar inputs, else an array of the inputs' broadcast shape."""
 MomentsDict = Dict[str, FloatOrArray]
+_byref = ctypes.byref  # the scalar paths' one global lookup instead of two
 
 
 class SplashRangeWarning(UserWarning):
@@ -259,6 +261,12 @@ class Model:
             For an impossible input (the message names its index, value and range), or one outside
             the calibrated range under range_policy="error".
         """
+        if isinstance(fr, _NUMBER) and isinstance(theta, _NUMBER) and isinstance(co, _NUMBER) and isinstance(omega, _NUMBER):
+            r = _EjectaResult()
+            status = _ejecta_one(self._handle, fr, theta, co, omega, _byref(r))
+            if status:
+                _check(status)
+            return r.n_ej
         if np.ndim(co) == 0 and np.ndim(omega) == 0:
             return self.bed(co, omega).ejecta(fr, theta)  # one bed: its evaluator, the same bits, faster
         a, b, c, d = _arrays(fr, theta, co, omega)
@@ -421,6 +429,12 @@ class Bed:
         float or ndarray
             N_ej: a float for scalars, else an array of the broadcast shape.
         """
+        if isinstance(fr, _NUMBER) and isinstance(theta, _NUMBER):  # one impact: the C scalar call
+            r = _EjectaResult()
+            status = _bed_ejecta_one(self._handle, fr, theta, _byref(r))
+            if status:
+                _check(status)
+            return r.n_ej
         a, b = _arrays(fr, theta)
         out = np.empty_like(a)
         _check(_bed_ejecta_n(self._handle, a.size, _ptr(a), _ptr(b), _ptr(out)))
@@ -442,6 +456,12 @@ class Bed:
             Floats for scalars, else arrays of the broadcast shape; :meth:`Model.rebound`'s on a dry
             bed or for a model without a bond energy.
         """
+        if isinstance(fr, _NUMBER) and isinstance(theta, _NUMBER):  # one impact: the C scalar call
+            pair = _ReboundPair()
+            status = _bed_rebound_one(self._handle, fr, theta, _byref(pair), _byref(pair, 8))
+            if status:
+                _check(status)
+            return pair.e, pair.e_z
         a, b = _arrays(fr, theta)
         e, e_z = np.empty_like(a), np.empty_like(a)
         _check(_bed_rebound_n(self._handle, a.size, _ptr(a), _ptr(b), _ptr(e), _ptr(e_z)))

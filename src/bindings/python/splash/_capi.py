@@ -29,6 +29,11 @@ class _EjectaResult(ctypes.Structure):
                 ("fr_star", ctypes.c_double), ("regime", ctypes.c_int32), ("reserved", ctypes.c_int32)]
 
 
+class _ReboundPair(ctypes.Structure):
+    """e and e_z of one impact, in one allocation: the scalar call passes pointers into it."""
+    _fields_ = [("e", ctypes.c_double), ("e_z", ctypes.c_double)]
+
+
 class _UncertaintyBands(ctypes.Structure):
     _fields_ = [(name, ctypes.c_double) for name in ("n_ej", "e", "e_z", "n_ej_mean_sd", "e_mean_sd", "e_z_mean_sd",
                                                      "n_ej_bed_sd", "e_bed_sd", "e_z_bed_sd")]
@@ -63,6 +68,10 @@ _bed_free = _declare("splash_bed_free", _vp)
 _bed_threshold = _declare("splash_bed_threshold", _vp, _double_p)
 _bed_ejecta_n = _declare("splash_bed_ejecta_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p)
 _bed_rebound_n = _declare("splash_bed_rebound_mean_n", _vp, ctypes.c_int64, _double_p, _double_p, _double_p, _double_p)
+_bed_ejecta_one = _declare("splash_bed_ejecta_mean", _vp, ctypes.c_double, ctypes.c_double, ctypes.POINTER(_EjectaResult))
+# Untyped pointers: byref(pair, 8), e_z's address, is then accepted (0.2 us less than two c_doubles).
+_bed_rebound_one = _declare("splash_bed_rebound_mean", _vp, ctypes.c_double, ctypes.c_double, ctypes.c_void_p,
+                            ctypes.c_void_p)
 _froude = _declare("splash_froude_number", ctypes.c_double, ctypes.c_double, ctypes.c_double, _double_p)
 _cohesion = _declare("splash_cohesion_number", ctypes.c_double, ctypes.c_double, ctypes.c_double, ctypes.c_double,
                      _double_p)
@@ -83,6 +92,13 @@ def _check(status):
     if status != 0:
         message = _string(_last_error) or _STATUS_NAMES.get(status, "error")
         raise SplashError(status, message)
+
+
+# A Python (or numpy) float or int: an input that takes the scalar path, the per-impact call of a
+# host's time step, straight to the C scalar function (about 1.5 us, against 30 us through numpy's
+# broadcasting; tests/bench/bench_python.py). Tested inline (isinstance(x, _NUMBER)): a helper
+# function's call would cost a third of it.
+_NUMBER = (float, int)
 
 
 def _arrays(*values):
