@@ -37,6 +37,7 @@ add_library(splash_objects OBJECT
   events/event.cpp
   events/ejecta_draws.cpp
   events/moments.cpp
+  events/means_table.cpp
   events/comsalt_moments.cpp
   events/comsalt_bound.cpp
   model/model_file.cpp

@@ -225,6 +225,19 @@ SPLASH_C_API int32_t splash_bed_means_over(const splash_bed* bed, int32_t family
 SPLASH_C_API int32_t splash_bed_means_n(const splash_bed* bed, int64_t n, const double* fr, const double* theta,
                                         splash_means* out);
 
+/* splash_means tabulated on one bed over a grid uniform in Fr and theta (radians) and interpolated
+ * bilinearly (see splash::MeansTable): building costs fr_points * theta_points calls of
+ * splash_bed_means, a lookup about 40 ns. Its errors: a grid with min >= max or fewer than 2 points,
+ * Fr or angles out of their ranges; a lookup outside the grid names the point. */
+typedef struct splash_means_table splash_means_table;
+SPLASH_C_API int32_t splash_means_table_open(const splash_bed* bed, double fr_min, double fr_max, int64_t fr_points,
+                                             double theta_min, double theta_max, int64_t theta_points,
+                                             splash_means_table** table);
+SPLASH_C_API int32_t splash_means_table_free(splash_means_table* table);
+/* n lookups into out[0..n-1]; every point is checked first (a bad one named by its index, nothing written). */
+SPLASH_C_API int32_t splash_means_table_at_n(const splash_means_table* table, int64_t n, const double* fr,
+                                             const double* theta, splash_means* out);
+
 /* Dimensional helpers (SI in, dimensionless out): Fr = V / sqrt(g d); Co = 6 Gamma / (rho_p d^2 g). */
 SPLASH_C_API int32_t splash_froude_number(double speed_m_s, double diameter_m, double gravity_m_s2, double* fr);
 SPLASH_C_API int32_t splash_cohesion_number(double surface_tension_n_m, double density_kg_m3, double diameter_m,

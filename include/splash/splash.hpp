@@ -5,6 +5,7 @@
 #include <splash/distributions.hpp>
 #include <splash/errors.hpp>
 #include <splash/laws.hpp>
+#include <splash/means_table.hpp>
 #include <splash/model.hpp>
 #include <splash/sampling.hpp>
 #include <splash/units.hpp>

@@ -171,4 +171,36 @@ int32_t splash_bed_means_n(const splash_bed* bed, int64_t n, const double* fr, c
   });
 }
 
+int32_t splash_means_table_open(const splash_bed* bed, double fr_min, double fr_max, int64_t fr_points,
+                                double theta_min, double theta_max, int64_t theta_points, splash_means_table** table) {
+  return guarded([&] {
+    splash_means_table*& out = require(table, "table");
+    out = nullptr;
+    auto points = [](int64_t n, const char* name) {  // 0 and 1 the table refuses itself
+      if (n < 0) throw splash::Error(std::string(name) + " = " + std::to_string(n) + " is invalid: must be >= 2");
+      return static_cast<std::size_t>(n);
+    };
+    out = new splash_means_table{splash::MeansTable(require(bed, "bed").bed, fr_min, fr_max, points(fr_points, "fr_points"),
+                                                    theta_min, theta_max, points(theta_points, "theta_points"))};
+  });
+}
+
+int32_t splash_means_table_free(splash_means_table* table) {
+  delete table;
+  return SPLASH_OK;
+}
+
+int32_t splash_means_table_at_n(const splash_means_table* table, int64_t n, const double* fr, const double* theta,
+                                splash_means* out) {
+  return guarded([&]() -> void {
+    const splash::MeansTable& t = require(table, "table").table;
+    require_count(n);
+    if (n == 0) return;
+    std::vector<splash::SplashMeans> means(static_cast<std::size_t>(n));
+    t(means.size(), &require(fr, "fr"), &require(theta, "theta"), means.data());
+    splash_means* o = &require(out, "out");
+    for (std::size_t i = 0; i < means.size(); ++i) to_c(means[i], o[i]);
+  });
+}
+
 }  // extern "C"

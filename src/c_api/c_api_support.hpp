@@ -6,6 +6,7 @@
 #include <splash/splash.h>
 
 #include <splash/errors.hpp>
+#include <splash/means_table.hpp>
 #include <splash/model.hpp>
 #include <splash/sampling.hpp>
 
@@ -24,6 +25,10 @@ struct splash_bed {
 
 struct splash_generator {
   splash::Generator generator;
+};
+
+struct splash_means_table {
+  splash::MeansTable table;
 };
 
 namespace splash::c_api {

@@ -1,12 +1,15 @@
 // Splash events per second per core (issue: Distributions; target 5e6 events/s with five ejecta on
 // average): Bed::sample batched over 65,536 impacts and one at a time, on the shipped dry and moist
 // models and on COMSALT's (kok2009). The impact (Fr, theta) is chosen per model so that the mean ejecta
-// count is 5.
+// count is 5. Beside them, the moments and means of one impact, and means looked up in a MeansTable.
+#include <splash/means_table.hpp>
 #include <splash/model.hpp>
+#include <splash/units.hpp>
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -71,6 +74,31 @@ void BM_MomentsOverSpeeds(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_MomentsOverSpeeds)->Unit(benchmark::kMillisecond);
+
+// What a continuum code calls per cell: the means of one impact, and the same from a table.
+void BM_Means(benchmark::State& state) {
+  const splash::Bed bed = splash::Model::builtin("dem2d-moist").bed(10.0, 0.01);
+  for (auto _ : state) benchmark::DoNotOptimize(bed.means(40.0, theta));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Means)->Unit(benchmark::kMicrosecond);
+
+void BM_MeansTableLookups(benchmark::State& state) {
+  const splash::Bed bed = splash::Model::builtin("dem2d-moist").bed(10.0, 0.01);
+  const splash::MeansTable table(bed, 10.0, 120.0, 64, 5.0 * splash::pi / 180, 85.0 * splash::pi / 180, 32);
+  std::vector<double> fr(4096), angle(4096);
+  for (std::size_t i = 0; i < fr.size(); ++i) {
+    fr[i] = 10.0 + 110.0 * static_cast<double>((i * 2654435761u) % 4096) / 4096.0;
+    angle[i] = 0.1 + 1.3 * static_cast<double>((i * 40503u) % 4096) / 4096.0;
+  }
+  std::vector<splash::SplashMeans> out(fr.size());
+  for (auto _ : state) {
+    table(fr.size(), fr.data(), angle.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(fr.size()));
+}
+BENCHMARK(BM_MeansTableLookups)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -252,6 +252,18 @@ static void test_sampling(void) {
   CHECK(splash_bed_means_over(bed, SPLASH_SPEEDS_EXPONENTIAL, 40.0, 0.0, 30 * deg, &me) == SPLASH_OK);
   CHECK_NEAR(me.impact_energy, 40.0 * 40.0, 1e-6 * 1600.0); /* E[Fr^2] / 2 = mean^2 for an exponential */
 
+  /* The means tabulated: at a node the bed's means; a point outside named; a bad grid refused. */
+  splash_means_table* table = NULL;
+  CHECK(splash_means_table_open(bed, 20.0, 80.0, 7, 10 * deg, 50 * deg, 5, &table) == SPLASH_OK && table != NULL);
+  CHECK(splash_means_table_at_n(table, 2, mfr, mth, batch) == SPLASH_OK);
+  CHECK(splash_bed_means(bed, 40.0, 30 * deg, &me) == SPLASH_OK);
+  CHECK_NEAR(batch[0].ejecta_energy, me.ejecta_energy, 1e-12 * me.ejecta_energy); /* (40, 30 deg) is a node */
+  CHECK(splash_means_table_at_n(table, 2, mfr, bad_th, batch) == SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(last_error(), "theta[1] = -1 is invalid: the table covers") != NULL);
+  splash_means_table_free(table);
+  CHECK(splash_means_table_open(bed, 20.0, 80.0, -3, 10 * deg, 50 * deg, 5, &table) == SPLASH_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(last_error(), "fr_points = -3 is invalid") != NULL && table == NULL);
+
   splash_model* means_only = NULL;
   splash_bed* plain = NULL;
   CHECK(splash_model_open("beladjine2007", SPLASH_RANGE_EXTRAPOLATE, &means_only) == SPLASH_OK);

@@ -136,6 +136,21 @@ class NumpyArrays(unittest.TestCase):
         over = bed.means_over("exponential", 40.0, 0.0, radians(30))
         self.assertAlmostEqual(over["impact_energy"], 1600.0, delta=1e-3)  # E[Fr^2] / 2 = mean^2
 
+    def test_a_means_table_is_the_beds_means_at_its_nodes_and_refuses_points_outside(self):
+        bed = splash.Model("dem2d-moist").bed(10.0, 0.01)
+        table = splash.MeansTable(bed, 20.0, 80.0, 7, radians(10), radians(50), 5)
+        direct = bed.means(40.0, radians(30))  # a node
+        looked_up = table(40.0, radians(30))
+        self.assertAlmostEqual(looked_up["ejecta_energy"], direct["ejecta_energy"], delta=1e-12 * direct["ejecta_energy"])
+        grid = table(np.array([[25.0, 45.0], [65.0, 75.0]]), radians(33))
+        self.assertEqual(grid["rebound_momentum_x"].shape, (2, 2))
+        self.assertAlmostEqual(grid["ejecta_count"][1, 0], bed.means(65.0, radians(33))["ejecta_count"],
+                               delta=0.01 * direct["ejecta_count"])  # between nodes: within 1 % of the scale
+        with self.assertRaisesRegex(splash.SplashError, r"Fr\[1\] = 90 is invalid: the table covers \[20, 80\]"):
+            table([40.0, 90.0], radians(30))
+        with self.assertRaisesRegex(splash.SplashError, r"at least 2 points"):
+            splash.MeansTable(bed, 20.0, 80.0, 1, radians(10), radians(50), 5)
+
     def test_version_and_reprs_name_what_they_are(self):
         self.assertRegex(splash.__version__, r"^[0-9]+\.[0-9]+\.[0-9]+$")
         self.assertEqual(splash.__version__, splash.version())

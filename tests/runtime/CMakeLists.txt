@@ -10,6 +10,7 @@ add_executable(test_runtime
   test_distributions.cpp
   test_sampling.cpp
   test_event.cpp
+  test_means_table.cpp
   test_comsalt.cpp)
 # test_kernels.cpp and test_event.cpp check internal header-only kernels (src/internal).
 target_link_libraries(test_runtime PRIVATE splash::splash splash::internal GTest::gtest_main)

@@ -38,9 +38,9 @@ from ._capi import (RANGE_ERROR, RANGE_EXTRAPOLATE, RANGE_WARN_ONCE, SplashError
                     _bed_threshold, _check, _cohesion, _ejecta_n, _ejecta_one, _NUMBER, _ReboundPair,
                     _froude, _lib, _model_count, _model_free, _model_name, _model_name_at, _model_open, _ptr,
                     _rebound_n, _string, _vp)
-from ._events import Events, Generator, SPEEDS
+from ._events import Events, Generator, MeansTable, SPEEDS
 
-__all__ = ["Model", "Bed", "Events", "Generator", "SplashError", "SplashRangeWarning", "models", "version", "__version__",
+__all__ = ["Model", "Bed", "Events", "Generator", "MeansTable", "SplashError", "SplashRangeWarning", "models", "version", "__version__",
            "froude_number",
            "cohesion_number", "RANGE_ERROR", "RANGE_WARN_ONCE", "RANGE_EXTRAPOLATE", "SPEEDS"]
 
@@ -532,10 +532,7 @@ class Bed:
         """
         shape = np.broadcast(np.asarray(fr), np.asarray(theta)).shape  # _arrays gives at least 1-d
         fr, theta = _arrays(fr, theta)
-        rows = _events.means(self._handle, fr.ravel(), theta.ravel())
-        if shape == ():
-            return {name: float(rows[0, k]) for k, name in enumerate(_events._MEAN_FIELDS)}
-        return {name: rows[:, k].reshape(shape) for k, name in enumerate(_events._MEAN_FIELDS)}
+        return _events.means_dict(_events.means(self._handle, fr.ravel(), theta.ravel()), shape)
 
     def means_over(self, speeds: str, a: npt.ArrayLike, b: npt.ArrayLike, theta: npt.ArrayLike) -> MomentsDict:
         """:meth:`means` per impact over impacts whose speeds follow a family (as :meth:`moments_over`).

@@ -5,7 +5,7 @@ import ctypes
 
 import numpy as np
 
-from ._capi import SplashError, _check, _declare, _double_p, _i32p, _lib, _ptr, _vp
+from ._capi import SplashError, _arrays, _check, _declare, _double_p, _i32p, _lib, _ptr, _vp
 
 _i8p = ctypes.POINTER(ctypes.c_int8)
 _i64p = ctypes.POINTER(ctypes.c_int64)
@@ -46,6 +46,10 @@ _moments = _declare("splash_bed_moments", _vp, ctypes.c_double, ctypes.c_double,
 _moments_over = _declare("splash_bed_moments_over", _vp, ctypes.c_int32, ctypes.c_double, ctypes.c_double,
                          ctypes.c_double, ctypes.POINTER(_Moments))
 _means_n = _declare("splash_bed_means_n", _vp, ctypes.c_int64, _double_p, _double_p, ctypes.POINTER(_Means))
+_table_open = _declare("splash_means_table_open", _vp, ctypes.c_double, ctypes.c_double, ctypes.c_int64, ctypes.c_double,
+                       ctypes.c_double, ctypes.c_int64, ctypes.POINTER(_vp))
+_table_free = _declare("splash_means_table_free", _vp)
+_table_at_n = _declare("splash_means_table_at_n", _vp, ctypes.c_int64, _double_p, _double_p, ctypes.POINTER(_Means))
 _means_over = _declare("splash_bed_means_over", _vp, ctypes.c_int32, ctypes.c_double, ctypes.c_double,
                        ctypes.c_double, ctypes.POINTER(_Means))
 
@@ -170,12 +174,67 @@ def moments_over(bed_handle, speeds, a, b, theta):
     return _as_dict(m)
 
 
-def means(bed_handle, fr, theta):
-    """Means of flat float64 arrays fr, theta: one call into the library, an (n, 15) array of doubles
-    that splash_means rows fill in place."""
+def _means_rows(call, handle, fr, theta):
+    """`call` (splash_bed_means_n or splash_means_table_at_n) on flat float64 arrays fr, theta: one call
+    into the library, an (n, 15) array of doubles that splash_means rows fill in place."""
     out = np.empty((fr.size, len(_MEAN_FIELDS)))
-    _check(_means_n(bed_handle, fr.size, _ptr(fr), _ptr(theta), out.ctypes.data_as(ctypes.POINTER(_Means))))
+    _check(call(handle, fr.size, _ptr(fr), _ptr(theta), out.ctypes.data_as(ctypes.POINTER(_Means))))
     return out
+
+
+def means(bed_handle, fr, theta):
+    return _means_rows(_means_n, bed_handle, fr, theta)
+
+
+def means_dict(rows, shape):
+    """The rows of _means_rows as a dict of the fields: floats for a scalar shape, else arrays."""
+    if shape == ():
+        return {name: float(rows[0, k]) for k, name in enumerate(_MEAN_FIELDS)}
+    return {name: rows[:, k].reshape(shape) for k, name in enumerate(_MEAN_FIELDS)}
+
+
+class MeansTable:
+    """:meth:`Bed.means` tabulated on one bed over a grid uniform in Fr and theta, interpolated
+    bilinearly: for a continuum code's per-cell lookup (about 40 ns a point in the library, arrays in
+    one call), where Bed.means costs 35 us a point (docs/distributions.md, "Means for continuum codes").
+
+    Parameters
+    ----------
+    bed : Bed
+        The bed (its model must have ``[distributions]``).
+    fr_min, fr_max : float
+        The Froude numbers the table covers, 0 <= fr_min < fr_max <= 1e4.
+    fr_points : int
+        Nodes in Fr, >= 2 (64 over Fr 10 to 120 interpolates every shipped model within 0.3 % of each
+        field's scale, with 32 in theta over 5 to 85 deg).
+    theta_min, theta_max : float
+        The angles it covers, radians, in [1e-6, pi/2].
+    theta_points : int
+        Nodes in theta, >= 2.
+
+    Notes
+    -----
+    Building it costs fr_points * theta_points calls of Bed.means (a 64 x 32 table: about 70 ms).
+    """
+
+    def __init__(self, bed, fr_min: float, fr_max: float, fr_points: int, theta_min: float, theta_max: float,
+                 theta_points: int) -> None:
+        handle = _vp()
+        _check(_table_open(bed._handle, fr_min, fr_max, int(fr_points), theta_min, theta_max, int(theta_points),
+                           ctypes.byref(handle)))
+        self._handle = handle
+
+    def __del__(self) -> None:
+        if getattr(self, "_handle", None):
+            _table_free(self._handle)
+            self._handle = None
+
+    def __call__(self, fr, theta):
+        """The interpolated means at (fr, theta), broadcast: a dict as :meth:`Bed.means` gives. Raises
+        SplashError for a point outside the table (naming its flat index)."""
+        shape = np.broadcast(np.asarray(fr), np.asarray(theta)).shape
+        a, b = _arrays(fr, theta)
+        return means_dict(_means_rows(_table_at_n, self._handle, a.ravel(), b.ravel()), shape)
 
 
 def means_over(bed_handle, speeds, a, b, theta):
