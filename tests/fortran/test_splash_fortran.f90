@@ -99,6 +99,7 @@ contains
     type(splash_generator_t) :: g1, g2, stream
     type(splash_moments_t) :: m
     type(splash_means_t) :: one, many(3)
+    type(splash_means_table_t) :: table
     real(c_double) :: frs(n), thetas(n), vx(n), vz(n), vx2(n), vz2(n), energy, n_mean
     real(c_double), allocatable :: ex(:), ez(:), ex2(:), ez2(:)
     logical :: reb(n), reb2(n), has, bounded
@@ -152,6 +153,18 @@ contains
                "means: the size error's message")
     call check(splash_bed_means_over(dry_bed, SPLASH_SPEEDS_EXPONENTIAL, 30.0_c_double, 0.0_c_double, pi / 6, one) &
                == SPLASH_OK .and. abs(one%impact_energy - 900) < 1e-6_c_double * 900, "means over exponential speeds")
+    ! The means tabulated: at a node, splash_bed_means; a point outside refused.
+    call check(splash_means_table_open(table, dry_bed, 20.0_c_double, 80.0_c_double, 7, pi / 18, 5 * pi / 18, 5) == &
+               SPLASH_OK, "open a means table")
+    call check(splash_bed_means(dry_bed, 40.0_c_double, pi / 6, one) == SPLASH_OK, "means at a node")
+    call check(splash_means_table_at(table, [40.0_c_double, 50.0_c_double, 60.0_c_double], [pi / 6, pi / 6, pi / 6], &
+                                     many) == SPLASH_OK, "table lookups")
+    call check(abs(many(1)%ejecta_energy - one%ejecta_energy) < 1e-12_c_double * one%ejecta_energy, "the table at a node")
+    call check(splash_means_table_at(table, [40.0_c_double, 90.0_c_double, 60.0_c_double], [pi / 6, pi / 6, pi / 6], &
+                                     many) == SPLASH_ERROR_INVALID_ARGUMENT, "a point outside the table refused")
+    call check(index(splash_error_message(), "Fr[1] = 90 is invalid: the table covers [20, 80]") > 0, &
+               "the table's message")
+    call splash_means_table_close(table)
     call check(splash_generator_split(g1, stream) == SPLASH_OK, "split a generator")
 
     call check(splash_open(means_only, "beladjine2007", SPLASH_RANGE_EXTRAPOLATE) == SPLASH_OK, "open beladjine2007")

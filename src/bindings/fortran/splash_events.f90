@@ -47,6 +47,13 @@ module splash_events
     real(c_double) :: impact_momentum_x = 0, impact_momentum_z = 0, impact_energy = 0
   end type
 
+  !> A bed's means tabulated over (Fr, theta), interpolated bilinearly (splash_means_table of splash.h):
+  !> for a per-cell lookup, about 40 ns a point against 35 us a splash_bed_means call.
+  type, public :: splash_means_table_t
+    type(c_ptr) :: handle = c_null_ptr
+  end type
+
+  public :: splash_means_table_open, splash_means_table_close, splash_means_table_at
   public :: splash_generator_open, splash_generator_close, splash_generator_split, splash_has_distributions
   public :: splash_bed_sample, splash_bed_moments, splash_bed_moments_over, splash_bed_means, splash_bed_means_over
 
@@ -114,6 +121,28 @@ module splash_events
       real(c_double), intent(in) :: fr(*), theta(*)
       type(splash_means_t), intent(inout) :: out(*)  ! written by C; inout: an assumed-size intent(out)
                                                      ! may not have a type with default values
+      integer(c_int32_t) :: s
+    end function
+    function c_table_open(bed, fr_min, fr_max, fr_points, theta_min, theta_max, theta_points, table) &
+        bind(C, name="splash_means_table_open") result(s)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: bed
+      real(c_double), value :: fr_min, fr_max, theta_min, theta_max
+      integer(c_int64_t), value :: fr_points, theta_points
+      type(c_ptr), intent(out) :: table
+      integer(c_int32_t) :: s
+    end function
+    function c_table_free(table) bind(C, name="splash_means_table_free") result(s)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: table
+      integer(c_int32_t) :: s
+    end function
+    function c_table_at_n(table, n, fr, theta, out) bind(C, name="splash_means_table_at_n") result(s)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t, splash_means_t
+      type(c_ptr), value :: table
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: fr(*), theta(*)
+      type(splash_means_t), intent(inout) :: out(*)  ! written by C (inout: see c_bed_means_n)
       integer(c_int32_t) :: s
     end function
     function c_bed_means_over(bed, family, a, b, theta, out) bind(C, name="splash_bed_means_over") result(s)
@@ -247,6 +276,39 @@ contains
     type(splash_means_t), intent(out) :: means
     integer(c_int32_t) :: status
     status = c_bed_means_over(bed%handle, family, a, b, theta, means)
+  end function
+
+  !> Tabulates the bed's means at fr_points Froude numbers from fr_min to fr_max and theta_points angles
+  !> (radians) from theta_min to theta_max: fr_points * theta_points calls of splash_bed_means.
+  function splash_means_table_open(table, bed, fr_min, fr_max, fr_points, theta_min, theta_max, theta_points) &
+      result(status)
+    type(splash_means_table_t), intent(out) :: table
+    type(splash_bed_t), intent(in) :: bed
+    real(c_double), intent(in) :: fr_min, fr_max, theta_min, theta_max
+    integer, intent(in) :: fr_points, theta_points
+    integer(c_int32_t) :: status
+    status = c_table_open(bed%handle, fr_min, fr_max, int(fr_points, c_int64_t), theta_min, theta_max, &
+                          int(theta_points, c_int64_t), table%handle)
+  end function
+
+  subroutine splash_means_table_close(table)
+    type(splash_means_table_t), intent(inout) :: table
+    integer(c_int32_t) :: status
+    status = c_table_free(table%handle)
+    table%handle = c_null_ptr
+  end subroutine
+
+  !> The interpolated means at each (fr(i), theta(i)); a point outside the table is an error naming it.
+  function splash_means_table_at(table, fr, theta, means) result(status)
+    type(splash_means_table_t), intent(in) :: table
+    real(c_double), intent(in) :: fr(:), theta(:)
+    type(splash_means_t), intent(out) :: means(:)
+    integer(c_int32_t) :: status
+    if (size(theta) /= size(fr) .or. size(means) /= size(fr)) then
+      status = splash_size_mismatch("splash_means_table_at", "fr, theta, means", size(fr))
+      return
+    end if
+    status = c_table_at_n(table%handle, int(size(fr), c_int64_t), fr, theta, means)
   end function
 
 end module splash_events
