@@ -103,13 +103,6 @@ std::vector<std::uint64_t> seeds(Reader& r) {
   return out;
 }
 
-bool bool_or(Reader& r, std::string_view key, bool fallback) {
-  const toml::node* node = r.find(key);
-  if (!node) return fallback;
-  if (!node->is_boolean()) r.fail(node, key, "expected true or false");
-  return *node->value<bool>();
-}
-
 std::string string_or(Reader& r, std::string_view key, const std::string& fallback) {
   const std::string s = r.optional_string(key);
   return s.empty() ? fallback : s;
@@ -153,7 +146,7 @@ void read_beds(CampaignSpec& c, Reader& root) {
   const toml::node* dt_node = r.find("dt");
   const double k_n = number_or(r, "k_n", c.packing.dem.k_n, positive, "> 0 (m g / d)");
   const double dt = number_or(r, "dt", 0.0, positive, "> 0");
-  const bool allow_soft = bool_or(r, "allow_soft_bed", false);
+  const bool allow_soft = r.boolean_or("allow_soft_bed", false);
   const double mu = number_or(r, "mu", c.packing.dem.mu, non_negative, ">= 0");
   r.reject_unknown({"Co", "Omega", "k_n", "dt", "mu", "allow_soft_bed"});
   for (std::uint64_t seed : c.packing_seeds) {
@@ -287,7 +280,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& path) {
     protocol::MeasureSpec& m = c.measure;
     m.rise = number_or(r, "rise", m.rise, positive, "> 0 (d)");
     m.max_time = number_or(r, "max_time", m.max_time, positive, "> 0");
-    m.end_early = bool_or(r, "end_early", m.end_early);
+    m.end_early = r.boolean_or("end_early", m.end_early);
     m.check_every = static_cast<int>(integer_or(r, "check_every", m.check_every, 1));
     m.margin = number_or(r, "margin", m.margin, non_negative, ">= 0 (d)");
     m.active_depth = number_or(r, "active_depth", m.active_depth, non_negative, ">= 0 (d; 0: the whole bed moves)");

@@ -106,6 +106,10 @@ struct ComsaltLaws {
   double angle_lo_deg = 1.0;              ///< both angles' clip, 0 <= lo < hi <= 180
   double angle_hi_deg = 179.0;
   double ejection_speed_scale = 20.0;     ///< sqrt(g d), > 0: 1 / (2.5 a) with a = 0.02 of N_ej = a Fr
+  /// COMSALT's published code: an impact that does not rebound ejects nothing while the mean count
+  /// N_ej is below one (its ejecta come from rebounding impacts only, whose speed left is smaller).
+  /// Off, the count follows N_ej whatever the rebound. Model files: [distributions.ejecta] no_rebound_rule.
+  bool no_rebound_rule = false;
 };
 
 /// A velocity in the impact's vertical plane, in units of sqrt(g d).

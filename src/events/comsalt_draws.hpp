@@ -38,6 +38,7 @@ void draw_comsalt_event(const ComsaltLaws& laws, double fr, double n_mean, Gener
     const SinCos direction = sincos_half_turn(comsalt_angle(laws, laws.rebound_angle_mean_deg, g));
     sink.rebound(e, e * fr * direction.cos, e * fr * direction.sin);
   }
+  if (laws.no_rebound_rule && e == 0.0 && n_mean < 1.0) return;  // COMSALT's rule: no rebound, no ejecta
   double speed_left = fr * (1.0 - e);
   // The mean rounded up with the probability of its fractional part, down otherwise.
   const double whole = std::floor(n_mean);

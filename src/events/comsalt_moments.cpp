@@ -69,19 +69,24 @@ ImpactRaw ComsaltKind::raw(const BedCovariates&, double fr, double, double n_mea
   // without a rebound, and the speed left Fr (1 - e): in units of s (1 - e) the budget Fr / s, and the
   // ejecta (count and speeds over the mean) are independent of e. So E[sum v] = s E[1 - e] E[sum x],
   // E[sum v^2] = s^2 E[(1 - e)^2] E[sum x^2].
+  // Under the no-rebound rule, below one mean ejectum only the rebounding share p of the impacts
+  // ejects: the count's moments scale by p, and the ejecta's (1 - e) is the rebounds' alone.
   const double whole = std::floor(n_mean), f = n_mean - whole;
   const double s = laws.ejection_speed_scale;
   const auto [down, up] = bounded_ejecta(fr / s, static_cast<int>(whole), energy_redraws);
   auto mix = [f](double a, double b) { return (1.0 - f) * a + f * b; };
-  const double count = mix(down.count, up.count);
-  r.count = {count, mix(down.count_squared, up.count_squared)};
+  const bool rebounds_only = laws.no_rebound_rule && n_mean < 1.0;
+  const double ejecting = rebounds_only ? p : 1.0;  // the share of impacts that may eject
+  const double count = ejecting * mix(down.count, up.count);
+  r.count = {count, ejecting * mix(down.count_squared, up.count_squared)};
   r.count_mean = count;
-  const double one_minus_e = p * (1.0 - r.e.m1) + (1.0 - p);
-  const double one_minus_e2 = p * (1.0 - 2.0 * r.e.m1 + r.e.m2) + (1.0 - p);
+  const double q = rebounds_only ? 1.0 : p;  // the rebounds' share of the ejecting impacts
+  const double one_minus_e = q * (1.0 - r.e.m1) + (1.0 - q);
+  const double one_minus_e2 = q * (1.0 - 2.0 * r.e.m1 + r.e.m2) + (1.0 - q);
   // Per ejectum: the sums over the ejecta's mean number (0 when none can launch).
   const double per = count > 0.0 ? 1.0 / count : 0.0;
-  r.speed = {s * one_minus_e * mix(down.speed_sum, up.speed_sum) * per,
-             s * s * one_minus_e2 * mix(down.speed_square_sum, up.speed_square_sum) * per};
+  r.speed = {s * one_minus_e * ejecting * mix(down.speed_sum, up.speed_sum) * per,
+             s * s * one_minus_e2 * ejecting * mix(down.speed_square_sum, up.speed_square_sum) * per};
   r.ejection_angle = clipped_exponential_angle(laws.ejection_angle_mean_deg * radians_per_degree,
                                                laws.angle_lo_deg * radians_per_degree, laws.angle_hi_deg * radians_per_degree);
   r.ejection_vx = {r.speed.m1 * r.ejection_angle.cos.m1, r.speed.m2 * r.ejection_angle.cos.m2};

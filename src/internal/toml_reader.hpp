@@ -65,6 +65,14 @@ class TableReader {
     return *node->value<std::string>();
   }
 
+  /// true or false, `fallback` when the key is absent.
+  bool boolean_or(std::string_view key, bool fallback) {
+    const toml::node* node = find(key);
+    if (!node) return fallback;
+    if (!node->is_boolean()) fail(node, key, "expected true or false");
+    return *node->value<bool>();
+  }
+
   /// A finite number satisfying `rule` (described by `rule_text` in the error).
   double number(std::string_view key, const std::function<bool(double)>& rule, std::string_view rule_text) {
     const toml::node& node = require(key);

@@ -285,7 +285,8 @@ ComsaltLaws read_comsalt(ModelReader& root, ModelReader& reader) {
     ModelReader ejecta(root.origin(), *reader.subtable("ejecta", true), "distributions.ejecta");
     laws.ejection_speed_scale = ejecta.number("speed_scale", positive, "> 0");
     laws.ejection_angle_mean_deg = ejecta.number("angle_mean_deg", positive, "> 0");
-    ejecta.reject_unknown({"speed_scale", "angle_mean_deg"});
+    laws.no_rebound_rule = ejecta.boolean_or("no_rebound_rule", false);
+    ejecta.reject_unknown({"speed_scale", "angle_mean_deg", "no_rebound_rule"});
   }
   return laws;
 }

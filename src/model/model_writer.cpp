@@ -111,6 +111,7 @@ toml::table comsalt_table(const ComsaltLaws& l) {
                       {"e_squared_clip", numbers({l.e_squared_lo, l.e_squared_hi})},
                       {"angle_mean_deg", l.rebound_angle_mean_deg}};
   toml::table ejecta{{"speed_scale", l.ejection_speed_scale}, {"angle_mean_deg", l.ejection_angle_mean_deg}};
+  if (l.no_rebound_rule) ejecta.insert("no_rebound_rule", true);
   return toml::table{{"family", "kok-renno-2009"},
                      {"angle_clip_deg", numbers({l.angle_lo_deg, l.angle_hi_deg})},
                      {"rebound", std::move(rebound)},

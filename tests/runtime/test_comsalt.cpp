@@ -224,6 +224,57 @@ TEST(Comsalt, EachFamilyKindAnswersForItselfOnly) {
   EXPECT_FALSE(splash::Model::builtin("beladjine2007").has_distributions());
 }
 
+std::string kok2009_text() {
+  std::ifstream in(std::string(SPLASH_MODELS_DIR) + "/kok2009.toml");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+TEST(Comsalt, TheNoReboundRuleEjectsNothingWithoutAReboundBelowOneEjectum) {
+  // COMSALT's published code: an impact that does not rebound ejects nothing while N_ej < 1. At Fr = 10
+  // (N_ej = 0.2) the sampler never ejects without a rebound, the mean count is p N_ej, and the moments
+  // follow the sampler; the ejecta then come from rebounds only, whose speed left is Fr (1 - e), so
+  // their mean speed falls. At Fr = 60 (N_ej = 1.2) the rule changes nothing.
+  std::string text = kok2009_text();
+  ASSERT_FALSE(text.empty());
+  text.replace(text.find("angle_mean_deg = 50.0"), 21, "angle_mean_deg = 50.0\nno_rebound_rule = true");
+  const splash::Model ruled = splash::Model::from_toml(text, "kok2009-rule.toml").with_range_policy(splash::RangePolicy::extrapolate);
+  ASSERT_TRUE(ruled.comsalt_laws()->no_rebound_rule);
+  EXPECT_FALSE(comsalt().comsalt_laws()->no_rebound_rule);  // the shipped set: off
+  const splash::Bed bed = ruled.bed(0.0, 0.0), plain = comsalt().bed(0.0, 0.0);
+  const double fr = 10.0, theta = 30.0 * deg;
+  const double p = bed.comsalt_families(fr, theta).rebound_probability, n_ej = bed.ejecta(fr, theta).n_ej;
+  const splash::EventMoments m = bed.moments(fr, theta), off = plain.moments(fr, theta);
+  EXPECT_NEAR(m.ejecta_count.mean, p * off.ejecta_count.mean, 1e-12);
+  EXPECT_NEAR(off.ejecta_count.mean, n_ej, 0.02 * n_ej);  // the bound rarely stops the count at Fr = 10
+  splash::Generator g(99);
+  constexpr int events = 200000;
+  double count = 0.0, speed_sum = 0.0, speed_square_sum = 0.0, ejected = 0.0;
+  int without_rebound = 0;
+  for (int i = 0; i < events; ++i) {
+    const splash::SplashEvent ev = bed.sample(fr, theta, g);
+    if (!ev.rebound && !ev.ejecta.empty()) ++without_rebound;
+    count += static_cast<double>(ev.ejecta.size());
+    for (const auto& v : ev.ejecta) {
+      const double speed = std::hypot(v.x, v.z);
+      speed_sum += speed;
+      speed_square_sum += speed * speed;
+      ejected += 1.0;
+    }
+  }
+  EXPECT_EQ(without_rebound, 0);
+  const double count_se = std::sqrt(m.ejecta_count.variance / events);
+  EXPECT_NEAR(count / events, m.ejecta_count.mean, 5.0 * count_se);
+  const double speed_mean = speed_sum / ejected;
+  const double speed_se = std::sqrt((speed_square_sum / ejected - speed_mean * speed_mean) / ejected);
+  EXPECT_NEAR(speed_mean, m.ejection_speed.mean, 5.0 * speed_se);
+  EXPECT_LT(m.ejection_speed.mean, 0.8 * off.ejection_speed.mean) << "the rebounds' ejecta are slower";
+  const splash::EventMoments above = bed.moments(60.0, theta), above_off = plain.moments(60.0, theta);
+  EXPECT_EQ(above.ejecta_count.mean, above_off.ejecta_count.mean);
+  EXPECT_EQ(above.ejection_speed.mean, above_off.ejection_speed.mean);
+}
+
 TEST(Comsalt, BrokenFilesAreRefused) {
   std::ifstream in(std::string(SPLASH_MODELS_DIR) + "/kok2009.toml");
   std::stringstream buffer;
@@ -238,6 +289,7 @@ TEST(Comsalt, BrokenFilesAreRefused) {
                 {"angle_clip_deg = [1.0, 179.0]", "angle_clip_deg = [1.0, 190.0]", "in [0, 180]"},
                 {"speed_scale = 20.0", "", "speed_scale"},
                 {"angle_mean_deg = 50.0", "angle_mean_deg = 50.0\nangle_sd_deg = 3.0", "unknown key"},
+                {"angle_mean_deg = 50.0", "angle_mean_deg = 50.0\nno_rebound_rule = 1", "expected true or false"},
                 {"form = \"effective_gravity\"", "form = \"gravity\"", "unknown cohesion form"},
                 {"form = \"effective_gravity\"", "form = \"effective_gravity\"\nCo_c0 = 5.0", "unknown key"},
             });

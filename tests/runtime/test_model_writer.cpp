@@ -73,6 +73,15 @@ TEST(ModelWriter, EveryShippedModelWritesBackWhatItsFileSays) {
   EXPECT_GE(models, 5);
 }
 
+TEST(ModelWriter, COMSALTsNoReboundRuleIsWrittenWhenOnAndOnlyThen) {
+  std::string original = slurp(std::filesystem::path(SPLASH_MODELS_DIR) / "kok2009.toml");
+  EXPECT_EQ(splash::detail::write_model_toml(splash::detail::read_model_toml(original, "kok2009.toml")).find("no_rebound_rule"),
+            std::string::npos);
+  original.replace(original.find("angle_mean_deg = 50.0"), 21, "angle_mean_deg = 50.0\nno_rebound_rule = true");
+  const std::string written = splash::detail::write_model_toml(splash::detail::read_model_toml(original, "rule.toml"));
+  EXPECT_EQ(difference(toml::parse(original), toml::parse(written), "kok2009 with the rule"), "") << written;
+}
+
 TEST(ModelWriter, ACalibratedModelFileIsExactlyWhatTheWriterWrites) {
   // The files splash-calibrate wrote (their [source] kind is "calibration"), byte for byte: what
   // makes a refit from the committed results reproduce them (tests/calibration/test_refit_shipped.sh).
