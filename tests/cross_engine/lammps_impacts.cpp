@@ -3,14 +3,19 @@
 // each measured by the same rules (protocol::ImpactObserver on this engine's frames and on LAMMPS's
 // dump), compared impact by impact: the rebound decision, e, and N_ej.
 //
-//   lammps_impacts LMP DECK WORKDIR [--packing FILE | --width W --fill H --seed S] [--fr 40]
-//                  [--theta 10,40,90] [--repeats N] [--min-agree 0.75]
+//   lammps_impacts LMP DECK WORKDIR [--packing FILE | --width W --fill H --seed S] [--fr 40[,60...]]
+//                  [--theta 10,40,90] [--repeats N] [--min-agree 0.75] [--results FOLDER]
 // prints one line per impact and a summary, and exits 0 when every rebound decision agrees, every
 // rebound's e agrees within 0.01, and N_ej within one grain in at least --min-agree of the impacts.
+// With --results it also writes LAMMPS's impacts as a results folder (impacts.csv, ejecta.csv,
+// run.toml: docs/calibration.md, "Results from another DEM"), which `splash-calibrate fit` reads as it
+// reads this engine's.
 #include "protocol/impact.hpp"
 #include "protocol/impact_observer.hpp"
 #include "protocol/packing.hpp"
 #include "protocol/packing_file.hpp"
+#include "results/run_manifest.hpp"
+#include "results/tables.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -116,7 +121,9 @@ results::ImpactOutcome measure_dump(const std::string& path, const dem::World& s
 int main(int argc, char** argv) {
   CLI::App app{"The same impacts in this project's DEM and in LAMMPS, compared impact by impact"};
   std::string lmp, deck, work, packing_file;
-  double width = 20.0, fill = 12.0, fr = 40.0, min_agree = 0.75;
+  double width = 20.0, fill = 12.0, min_agree = 0.75;
+  std::vector<double> frs{40.0};
+  std::string results_folder;
   std::uint64_t seed = 1;
   std::vector<double> thetas{10.0, 40.0, 90.0};
   int repeats = 2;
@@ -127,10 +134,11 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "the poured box's width, d")->capture_default_str();
   app.add_option("--fill", fill, "the poured bed's height, d")->capture_default_str();
   app.add_option("--seed", seed, "the pour's seed")->capture_default_str();
-  app.add_option("--fr", fr, "impact Froude number")->capture_default_str();
+  app.add_option("--fr", frs, "impact Froude numbers")->delimiter(',');
   app.add_option("--theta", thetas, "impact angles, degrees")->delimiter(',');
   app.add_option("--repeats", repeats, "impacts per angle, at positions spread over the middle of the box")->capture_default_str();
   app.add_option("--min-agree", min_agree, "share of impacts whose N_ej must agree within one grain")->capture_default_str();
+  app.add_option("--results", results_folder, "write LAMMPS's impacts here as a results folder, for splash-calibrate fit");
   CLI11_PARSE(app, argc, argv);
 
   protocol::Packing packing;
@@ -163,7 +171,9 @@ int main(int argc, char** argv) {
   std::uniform_real_distribution<double> where(0.75 * x0 + 0.25 * x1, 0.25 * x0 + 0.75 * x1);
   int impacts = 0, decisions = 0, e_close = 0, rebounds = 0, n_close = 0;
   double worst_e = 0.0;
-  std::printf("theta_deg,x,dem_rebound,lammps_rebound,dem_e,lammps_e,dem_n_ej,lammps_n_ej\n");
+  std::vector<results::ImpactRecord> records;  // LAMMPS's, for --results
+  std::printf("fr,theta_deg,x,dem_rebound,lammps_rebound,dem_e,lammps_e,dem_n_ej,lammps_n_ej\n");
+  for (double fr : frs) {
   for (double theta : thetas) {
     for (int r = 0; r < repeats; ++r) {
       const protocol::ImpactSpec spec{fr, theta, where(rng), 1.0};
@@ -183,6 +193,15 @@ int main(int argc, char** argv) {
         return 1;
       }
       const results::ImpactOutcome theirs = measure_dump(stem + ".dump", start, spec, m);
+      results::ImpactRecord rec;
+      rec.id = impacts;
+      rec.packing = packing.spec.seed;
+      rec.fr = fr;
+      rec.theta_deg = theta;
+      rec.x = spec.x;
+      rec.seed = seed;
+      rec.outcome = theirs;
+      records.push_back(rec);
       if (!std::getenv("SPLASH_KEEP_DUMPS")) std::filesystem::remove(stem + ".dump");
       ++impacts;
       decisions += ours.rebound == theirs.rebound;
@@ -193,9 +212,29 @@ int main(int argc, char** argv) {
       }
       const long dn = static_cast<long>(ours.ejecta.size()) - static_cast<long>(theirs.ejecta.size());
       n_close += std::labs(dn) <= 1;
-      std::printf("%g,%.4f,%d,%d,%.5f,%.5f,%zu,%zu\n", theta, spec.x, ours.rebound, theirs.rebound, ours.e, theirs.e,
-                  ours.ejecta.size(), theirs.ejecta.size());
+      std::printf("%g,%g,%.4f,%d,%d,%.5f,%.5f,%zu,%zu\n", fr, theta, spec.x, ours.rebound, theirs.rebound, ours.e,
+                  theirs.e, ours.ejecta.size(), theirs.ejecta.size());
     }
+  }
+  }
+  if (!results_folder.empty()) {
+    // What a fit needs of the run: the engine, how ejecta were counted, the packing, the one dry bed.
+    results::RunManifest run;
+    run.campaign = "lammps-impacts";
+    run.campaign_path = deck;
+    run.engine = "LAMMPS (pair granular, " + deck + ")";
+    run.seed = seed;
+    run.rise = m.rise;
+    run.reference = "surface";
+    run.box_width = packing.spec.width;
+    run.fill_height = packing.spec.fill_height;
+    run.min_diameter = packing.spec.min_diameter;
+    run.max_diameter = packing.spec.max_diameter;
+    run.e_n = p.e_n;
+    run.beds.push_back({packing.spec.seed, 0.0, 0.0, p.k_n, p.dt, p.mu});
+    std::filesystem::create_directories(results_folder);
+    results::write_results(results_folder, records);
+    results::write_manifest(results_folder, run);
   }
   std::printf("# %d impacts: rebound decision equal in %d, e within 0.01 in %d of %d rebounds (worst %.4f), N_ej within one "
               "grain in %d\n",
