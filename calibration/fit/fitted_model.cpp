@@ -105,6 +105,15 @@ void add_provenance(Contents& c, const std::string& name, const Laws& f, const s
     }
   }
   const results::RunManifest& first = runs.front().run;
+  // The engine that simulated the impacts (another DEM's results fit as this one's), each named once.
+  std::string engines;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const std::string& e = runs[k].run.engine;
+    bool named = false;
+    for (std::size_t j = 0; j < k; ++j) named = named || runs[j].run.engine == e;
+    if (!named) engines += (engines.empty() ? "" : ", ") + e;
+  }
+  c.provenance("dem.engine", engines);
   c.number("dem.k_n", kn_lo);
   if (kn_hi > kn_lo) c.number("dem.k_n_max", kn_hi);  // raised to keep K = k_n / Gamma >= 5e3
   c.number("dem.dt", first.beds.front().dt);

@@ -2,7 +2,7 @@
 # Bring your own DEM (docs/calibration.md, "Results from another DEM"): impacts simulated by LAMMPS
 # (tests/cross_engine/in.impact) on a small poured bed, at Fr = 10 to 40 and two angles, written as a
 # results folder, then fitted by splash-calibrate fit as this engine's campaigns are; the model names
-# the run (its campaign, the LAMMPS deck) and the splash CLI evaluates it.
+# the run (its campaign, the LAMMPS deck) and its engine, and the splash CLI evaluates it.
 #   test_fit_lammps.sh LAMMPS_IMPACTS LMP DECK SPLASH_CALIBRATE SPLASH
 set -euo pipefail
 harness="$1" lmp="$2" deck="$3" calibrate="$4" splash="$5"
@@ -17,6 +17,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 "$calibrate" fit "$work/lammps" -o "$work/lammps.toml" --bootstrap 10 > "$work/fit.log" 2>&1 || fail "fit: $(cat "$work/fit.log")"
 grep -q "citation = 'splash-calibrate fit of lammps-impacts (.*in.impact)'" "$work/lammps.toml" ||
   fail "the model does not name its run: $(grep -n citation "$work/lammps.toml")"
+grep -q "engine = 'LAMMPS (pair granular, .*in.impact)'" "$work/lammps.toml" ||
+  fail "the model does not name its engine: $(grep -n engine "$work/lammps.toml")"
 "$splash" eval --model "$work/lammps.toml" --fr 30 --theta 40 --format csv > "$work/eval.csv" || fail "eval"
 grep -q "^30,40," "$work/eval.csv" || fail "eval output: $(cat "$work/eval.csv")"
 echo "a model fitted from $(awk 'NR > 1' "$work/lammps/impacts.csv" | wc -l) LAMMPS impacts: $(grep -E '^(alpha|Fr_c0|A|B) ' "$work/fit.log" | tr -s ' ' | tr '\n' ';')"
