@@ -95,8 +95,8 @@ int run(const RunOptions& o) {
   auto report = [&](const campaign::RunSummary& s) { return report_run(spec, options, s); };
 #ifdef SPLASH_HAVE_MPI
   if (launch.by_mpi) {
-    const cluster::MpiSession session;
-    return cluster::run_campaign_on_ranks(session, spec, options, report);
+    const cluster::MpiEnvironment mpi;
+    return cluster::run_campaign_on_ranks(mpi, spec, options, report);
   }
 #else
   if (launch.by_mpi && launch.ranks.value_or(2) > 1) {

@@ -161,10 +161,16 @@ double expected_cost(const ImpactTask& task, const BedWorlds& beds) {
   return expected_impact_cost(bed.size(), bed.parameters().dt, task.fr);
 }
 
-void order_costliest_first(std::vector<ImpactTask>& tasks, const BedWorlds& beds) {
-  std::stable_sort(tasks.begin(), tasks.end(), [&](const ImpactTask& a, const ImpactTask& b) {
-    return expected_cost(a, beds) > expected_cost(b, beds);
-  });
+std::vector<double> order_costliest_first(std::vector<ImpactTask>& tasks, const BedWorlds& beds) {
+  std::vector<std::pair<double, ImpactTask>> costed;
+  for (const auto& t : tasks) costed.emplace_back(expected_cost(t, beds), t);
+  std::stable_sort(costed.begin(), costed.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<double> costs;
+  for (std::size_t k = 0; k < costed.size(); ++k) {
+    tasks[k] = costed[k].second;
+    costs.push_back(costed[k].first);
+  }
+  return costs;
 }
 
 ImpactRecord run_task(const CampaignSpec& spec, const BedWorlds& beds, const ImpactTask& t) {
@@ -253,6 +259,12 @@ double thread_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+ImpactFinished recording(Recorder& recorder, const BedWorlds& beds) {
+  return [&recorder, &beds](const ImpactTask& task, const ImpactRecord& rec, double cpu) {
+    recorder.record(task.fr, expected_cost(task, beds), cpu, results::ejecta_rows(rec), results::impact_row(rec) + "\n");
+  };
 }
 
 void run_workers(int threads, const std::function<std::optional<ImpactTask>()>& next, const CampaignSpec& spec,

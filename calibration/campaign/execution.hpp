@@ -83,8 +83,9 @@ std::vector<ImpactTask> tasks_left(const CampaignSpec& spec, const std::set<std:
 /// An impact's expected cost (progress.hpp), from its bed's grains and step and its Fr.
 double expected_cost(const ImpactTask& task, const BedWorlds& beds);
 
-/// Sorts `tasks` costliest first (ties by id), so that the longest impacts do not finish last.
-void order_costliest_first(std::vector<ImpactTask>& tasks, const BedWorlds& beds);
+/// Sorts `tasks` costliest first (ties by id), so that the longest impacts do not finish last, and
+/// returns their expected costs in that order (what Progress and Recorder weigh them by).
+std::vector<double> order_costliest_first(std::vector<ImpactTask>& tasks, const BedWorlds& beds);
 
 /// Runs one impact on a copy of its bed: its record, with its bed and packing.
 results::ImpactRecord run_task(const CampaignSpec& spec, const BedWorlds& beds, const ImpactTask& task);
@@ -150,6 +151,10 @@ double thread_cpu_seconds();
 
 /// Called with each finished impact: its task, its record and the CPU seconds of the thread that ran it.
 using ImpactFinished = std::function<void(const ImpactTask&, const results::ImpactRecord&, double)>;
+
+/// What a run's own threads do with each impact they finish: record it into `recorder` (the rows this
+/// engine writes, weighed by the impact's expected cost on `beds`).
+ImpactFinished recording(Recorder& recorder, const BedWorlds& beds);
 
 /// Runs `threads` worker threads (0: every core), each taking tasks from `next` until it gives none and
 /// handing each finished impact to `finished`; returns when all have stopped. The first exception of

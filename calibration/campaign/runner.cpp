@@ -217,18 +217,11 @@ RunSummary run_campaign(const CampaignSpec& spec, const RunOptions& options) {
   if (!pending.empty()) {
     log_run_start(spec, pending.size(), static_cast<std::size_t>(summary.total), options.log);
     const BedWorlds beds = worlds_of(load_packings(spec, pending, options.log));
-    order_costliest_first(pending, beds);
-    std::vector<double> costs;
-    for (const auto& t : pending) costs.push_back(expected_cost(t, beds));
+    const std::vector<double> costs = order_costliest_first(pending, beds);
     Recorder recorder(spec, folder, costs, options, summary.done_before, summary.total);
     FailureLatch failure;
     TaskDispenser dispenser(std::move(pending), options, failure);
-    run_workers(
-        options.threads, [&] { return dispenser.next(); }, spec, beds,
-        [&](const ImpactTask& task, const ImpactRecord& rec, double cpu) {
-          recorder.record(task.fr, expected_cost(task, beds), cpu, ejecta_rows(rec), impact_row(rec) + "\n");
-        },
-        failure);
+    run_workers(options.threads, [&] { return dispenser.next(); }, spec, beds, recording(recorder, beds), failure);
     failure.rethrow_if_failed();
     summary.done_now = recorder.finished();
     summary.cost_by_fr = recorder.cost_by_fr();

@@ -86,7 +86,7 @@ std::string failure_text(campaign::FailureLatch& failure) {
 
 /// Rank 0: the results folder, the packings, the dispenser that its own threads and the other ranks
 /// take from, and every result written as it arrives.
-int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, const campaign::RunOptions& options,
+int coordinate(const MpiEnvironment& mpi, const campaign::CampaignSpec& spec, const campaign::RunOptions& options,
                int threads, const std::function<int(const campaign::RunSummary&)>& report, bool& peers_told) {
   const auto started = std::chrono::steady_clock::now();
   std::optional<campaign::ResultsFolder> folder;
@@ -99,38 +99,31 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
     campaign::log_run_start(spec, pending.size(), pending.size() + folder->done().size(), options.log);
     state = cache_state(spec, pending);
   } catch (...) {
-    for (int r = 1; r < session.ranks(); ++r) send_text("F", r, tag_setup);  // rank 0 reports why
+    for (int r = 1; r < mpi.ranks(); ++r) send_text("F", r, tag_setup);  // rank 0 reports why
     peers_told = true;
     throw;
   }
-  for (int r = 1; r < session.ranks(); ++r) send_text("K" + state, r, tag_setup);
+  for (int r = 1; r < mpi.ranks(); ++r) send_text("K" + state, r, tag_setup);
   const auto sharing_started = std::chrono::steady_clock::now();
   const campaign::BedWorlds beds =
-      campaign::worlds_of(make_packings_on_ranks(0, session.ranks(), spec, state, options.log));
+      campaign::worlds_of(make_packings_on_ranks(0, mpi.ranks(), spec, state, options.log));
   const double sharing_seconds = seconds_since(sharing_started);
   if (options.log && !pending.empty()) {
-    options.log("MPI: " + std::to_string(session.ranks()) + " ranks of " + std::to_string(threads) + " threads each");
+    options.log("MPI: " + std::to_string(mpi.ranks()) + " ranks of " + std::to_string(threads) + " threads each");
   }
 
   campaign::RunSummary summary;
   summary.done_before = static_cast<std::int64_t>(folder->done().size());
   summary.total = summary.done_before + static_cast<std::int64_t>(pending.size());
-  campaign::order_costliest_first(pending, beds);
-  std::vector<double> costs;
-  for (const auto& t : pending) costs.push_back(campaign::expected_cost(t, beds));
+  const std::vector<double> costs = campaign::order_costliest_first(pending, beds);
   campaign::Recorder recorder(spec, *folder, costs, options, summary.done_before, summary.total);
   campaign::FailureLatch failure;
   campaign::TaskDispenser dispenser(std::move(pending), options, failure);
   const std::vector<ImpactTask> all = campaign::plan(spec);
 
   std::thread own([&] {
-    campaign::run_workers(
-        threads, [&] { return dispenser.next(); }, spec, beds,
-        [&](const ImpactTask& task, const ImpactRecord& rec, double cpu) {
-          recorder.record(task.fr, campaign::expected_cost(task, beds), cpu, results::ejecta_rows(rec),
-                          results::impact_row(rec) + "\n");
-        },
-        failure);
+    campaign::run_workers(threads, [&] { return dispenser.next(); }, spec, beds, campaign::recording(recorder, beds),
+                          failure);
   });
   auto hand_out = [&](int count, int to) {
     if (count <= 0) return;
@@ -146,7 +139,7 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
   // coordinator can feed (docs/cluster.md).
   long long messages = 0;
   double serving_seconds = 0.0;
-  for (int active = session.ranks() - 1; active > 0;) {
+  for (int active = mpi.ranks() - 1; active > 0;) {
     const std::optional<MPI_Status> status = probe(MPI_ANY_SOURCE, MPI_ANY_TAG);
     if (!status) {
       nap();
@@ -186,7 +179,7 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
     serving_seconds += seconds_since(served);
   }
   own.join();
-  if (options.log && session.ranks() > 1) {
+  if (options.log && mpi.ranks() > 1) {
     char line[200];
     std::snprintf(line, sizeof line, "MPI: packings made and shared in %.3f s; rank 0 served %lld messages, %.1f us each",
                   sharing_seconds, messages,
@@ -206,7 +199,7 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
   } catch (...) {
     error = std::current_exception();
   }
-  for (int r = 1; r < session.ranks(); ++r) send_int(error ? 0 : status, r, tag_end);
+  for (int r = 1; r < mpi.ranks(); ++r) send_int(error ? 0 : status, r, tag_end);
   peers_told = true;
   if (error) std::rethrow_exception(error);
   return status;
@@ -214,12 +207,12 @@ int coordinate(const MpiSession& session, const campaign::CampaignSpec& spec, co
 
 /// Every other rank: its share of threads, fed task ids by rank 0 and sending back each result, until
 /// rank 0 has no more to give or this rank is told to stop.
-int work(const MpiSession& session, const campaign::CampaignSpec& spec, const campaign::RunOptions& options,
+int work(const MpiEnvironment& mpi, const campaign::CampaignSpec& spec, const campaign::RunOptions& options,
          int threads) {
   const std::string setup = receive_text(wait_for_message(0, tag_setup));
   if (setup.front() != 'K') return 0;  // rank 0 reports why
   const campaign::BedWorlds beds =
-      campaign::worlds_of(make_packings_on_ranks(session.rank(), session.ranks(), spec, setup.substr(1), {}));
+      campaign::worlds_of(make_packings_on_ranks(mpi.rank(), mpi.ranks(), spec, setup.substr(1), {}));
   const std::vector<ImpactTask> all = campaign::plan(spec);
 
   std::mutex mutex;  // guards what follows
@@ -296,7 +289,7 @@ int work(const MpiSession& session, const campaign::CampaignSpec& spec, const ca
 
 }  // namespace
 
-MpiSession::MpiSession() {
+MpiEnvironment::MpiEnvironment() {
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   if (provided < MPI_THREAD_FUNNELED) {
@@ -307,21 +300,21 @@ MpiSession::MpiSession() {
   MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiEnvironment::~MpiEnvironment() { MPI_Finalize(); }
 
-int run_campaign_on_ranks(const MpiSession& session, const campaign::CampaignSpec& spec,
+int run_campaign_on_ranks(const MpiEnvironment& mpi, const campaign::CampaignSpec& spec,
                           const campaign::RunOptions& options,
                           const std::function<int(const campaign::RunSummary&)>& report) {
   const int threads = threads_per_rank(options.threads);
   bool peers_told = false;  // rank 0's error reached the other ranks, which then end by themselves
   try {
-    if (session.rank() == 0) return coordinate(session, spec, options, threads, report, peers_told);
-    return work(session, spec, options, threads);
+    if (mpi.rank() == 0) return coordinate(mpi, spec, options, threads, report, peers_told);
+    return work(mpi, spec, options, threads);
   } catch (const std::exception& e) {
     if (peers_told) throw;
     // Anywhere else (a pour that fails on some rank, a packing rank 0 cannot cache) the other ranks
     // would wait for this one for ever: say why, and end the job.
-    std::fprintf(stderr, "splash-calibrate: rank %d: %s; ending every rank\n", session.rank(), e.what());
+    std::fprintf(stderr, "splash-calibrate: rank %d: %s; ending every rank\n", mpi.rank(), e.what());
     MPI_Abort(MPI_COMM_WORLD, 1);
     throw;
   }

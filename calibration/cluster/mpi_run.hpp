@@ -19,12 +19,12 @@
 namespace cluster {
 
 /// MPI for the life of the object: initialised with MPI_THREAD_FUNNELED, finalised on destruction.
-class MpiSession {
+class MpiEnvironment {
  public:
-  MpiSession();
-  ~MpiSession();
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
+  MpiEnvironment();
+  ~MpiEnvironment();
+  MpiEnvironment(const MpiEnvironment&) = delete;
+  MpiEnvironment& operator=(const MpiEnvironment&) = delete;
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
 
@@ -33,14 +33,14 @@ class MpiSession {
   int ranks_ = 1;
 };
 
-/// Runs `spec` over the session's ranks with `options` (threads per rank; 0: this node's cores shared
+/// Runs `spec` over the mpi's ranks with `options` (threads per rank; 0: this node's cores shared
 /// among its ranks). On rank 0, `report` turns the run's summary into the exit status (and says what
 /// the run did), which every rank then returns. When rank 0 throws after telling the others (bad input,
 /// a failed write of results, an impact's DEM error on any rank), they return 0 and rank 0's exception
 /// propagates: it alone reports the error. An error that no other rank can hear of (a pour failing on
 /// some rank, a packing rank 0 cannot cache) is printed by its rank, which then ends the job
 /// (MPI_Abort, status 1).
-int run_campaign_on_ranks(const MpiSession& session, const campaign::CampaignSpec& spec,
+int run_campaign_on_ranks(const MpiEnvironment& mpi, const campaign::CampaignSpec& spec,
                           const campaign::RunOptions& options,
                           const std::function<int(const campaign::RunSummary&)>& report);
 

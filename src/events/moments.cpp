@@ -232,7 +232,12 @@ struct ImpactAverage {
     m.ejecta_energy = 0.5 * sum.speed.m2 / weight;
     m.impact_momentum = {sum.fr_cos / weight, -sum.fr_sin / weight};
     m.impact_energy = 0.5 * sum.energy_in / weight;
-    require_finite(moments());
+    bool finite = true;
+    for (double x : {m.rebound_probability, m.rebound_velocity.x, m.rebound_velocity.z, m.ejecta_count, m.ejecta_velocity.x,
+                     m.ejecta_velocity.z, m.rebound_energy, m.ejecta_energy}) {
+      finite = finite && std::isfinite(x);
+    }
+    if (!finite) throw_overflow();
     return m;
   }
 
@@ -244,10 +249,12 @@ struct ImpactAverage {
     bool finite = std::isfinite(m.rebound_probability) && std::isfinite(m.ejecta_vz_flux) &&
                   std::isfinite(m.energy_ratio) && std::isfinite(m.momentum_out.x) && std::isfinite(m.momentum_out.z);
     for (const Moment& q : moments) finite = finite && std::isfinite(q.mean) && std::isfinite(q.variance);
-    if (!finite) {
-      throw Error("the event's moments overflow at this impact: the model's [distributions] values lie far "
-                  "beyond what a fit gives (docs/model-format.md gives their bounds)");
-    }
+    if (!finite) throw_overflow();
+  }
+
+  [[noreturn]] static void throw_overflow() {
+    throw Error("the event's moments overflow at this impact: the model's [distributions] values lie far "
+                "beyond what a fit gives (docs/model-format.md gives their bounds)");
   }
 };
 

@@ -258,7 +258,7 @@ class Model:
         Raises
         ------
         SplashError
-            For an impossible input (the message names its index, value and range), or one outside
+            For an impossible input (the message names it, its flat index for arrays, its value and range), or one outside
             the calibrated range under range_policy="error".
         """
         if isinstance(fr, _NUMBER) and isinstance(theta, _NUMBER) and isinstance(co, _NUMBER) and isinstance(omega, _NUMBER):
@@ -528,7 +528,7 @@ class Bed:
         Raises
         ------
         SplashError
-            For a model without ``[distributions]``, or a bad input (naming its flat index).
+            For a model without ``[distributions]``, or a bad input (naming it, and its flat index for arrays).
         """
         shape = np.broadcast(np.asarray(fr), np.asarray(theta)).shape  # _arrays gives at least 1-d
         fr, theta = _arrays(fr, theta)

@@ -214,7 +214,7 @@ class MeansTable:
 
     Notes
     -----
-    Building it costs fr_points * theta_points calls of Bed.means (a 64 x 32 table: about 70 ms).
+    Building it costs fr_points * theta_points calls of Bed.means (a 64 x 32 table on dem2d-moist: 0.11 s).
     """
 
     def __init__(self, bed, fr_min: float, fr_max: float, fr_points: int, theta_min: float, theta_max: float,
@@ -231,7 +231,7 @@ class MeansTable:
 
     def __call__(self, fr, theta):
         """The interpolated means at (fr, theta), broadcast: a dict as :meth:`Bed.means` gives. Raises
-        SplashError for a point outside the table (naming its flat index)."""
+        SplashError for a point outside the table (naming it, and its flat index for arrays)."""
         shape = np.broadcast(np.asarray(fr), np.asarray(theta)).shape
         a, b = _arrays(fr, theta)
         return means_dict(_means_rows(_table_at_n, self._handle, a.ravel(), b.ravel()), shape)
